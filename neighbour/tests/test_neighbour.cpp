@@ -1,0 +1,89 @@
+// The kd-tree / Verlet list against the brute-force oracle.
+#include <catch2/catch.hpp>
+
+#include <random>
+#include <set>
+#include <utility>
+
+#include "neighbour/brute_force.hpp"
+#include "neighbour/verlet_list.hpp"
+
+using namespace sph::neighbour;
+
+namespace {
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> pair_set(const HalfPairList& l) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> s;
+  for (std::size_t i = 0; i < l.particles(); ++i)
+    for (std::size_t k = l.row_begin[i]; k < l.row_begin[i + 1]; ++k)
+      s.emplace(static_cast<std::uint32_t>(i), l.partner[k]);
+  return s;
+}
+
+template <int Dim>
+std::vector<double> random_points(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> x(Dim * n);
+  for (auto& v : x) v = u(rng);
+  return x;
+}
+
+template <int Dim>
+void check_equal_to_brute_force(std::size_t n, double radius) {
+  auto x = random_points<Dim>(n, 42 + Dim);
+  VerletList<Dim> list(0.0);
+  list.rebuild(x.data(), n, radius);
+  const auto oracle = brute_force_pairs<Dim>(x.data(), n, radius);
+  REQUIRE(list.pairs().pairs() == oracle.pairs());
+  REQUIRE(list.pairs().row_begin == oracle.row_begin);
+  REQUIRE(list.pairs().partner == oracle.partner);
+  REQUIRE(list.pairs().col_slot == oracle.col_slot);
+  REQUIRE(list.pairs().col_owner == oracle.col_owner);
+}
+
+}  // namespace
+
+TEST_CASE("kd-tree half list equals brute force in 1D and 2D", "[neighbour]") {
+  check_equal_to_brute_force<1>(500, 0.01);
+  check_equal_to_brute_force<2>(2000, 0.05);
+  check_equal_to_brute_force<3>(1000, 0.1);
+}
+
+TEST_CASE("transpose lists every slot once, owners ascending", "[neighbour]") {
+  auto x = random_points<2>(300, 7);
+  const auto l = brute_force_pairs<2>(x.data(), 300, 0.1);
+  std::vector<int> seen(l.pairs(), 0);
+  for (std::size_t j = 0; j < l.particles(); ++j)
+    for (std::size_t k = l.col_begin[j]; k < l.col_begin[j + 1]; ++k) {
+      const auto s = l.col_slot[k];
+      ++seen[s];
+      REQUIRE(l.partner[s] == j);
+      REQUIRE(s >= l.row_begin[l.col_owner[k]]);
+      REQUIRE(s < l.row_begin[l.col_owner[k] + 1]);
+      if (k > l.col_begin[j]) REQUIRE(l.col_owner[k] > l.col_owner[k - 1]);
+    }
+  for (int c : seen) REQUIRE(c == 1);
+}
+
+TEST_CASE("Verlet list with skin never misses a pair while particles move", "[neighbour]") {
+  const std::size_t n = 1500;
+  const double cutoff = 0.04;
+  auto x = random_points<2>(n, 3);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> kick(0.0, 0.0002);
+  std::vector<double> v(2 * n);
+  for (auto& c : v) c = kick(rng);
+  VerletList<2> list(0.3 * cutoff);
+  std::size_t rebuilds = 0;
+  for (int step = 0; step < 200; ++step) {
+    for (std::size_t k = 0; k < x.size(); ++k) x[k] += v[k];
+    if (list.update(x.data(), n, cutoff)) ++rebuilds;
+    const auto needed = pair_set(brute_force_pairs<2>(x.data(), n, cutoff));
+    const auto have = pair_set(list.pairs());
+    for (const auto& p : needed) REQUIRE(have.count(p) == 1);
+  }
+  // The skin must actually save work: far fewer builds than steps.
+  CHECK(rebuilds < 60);
+  CHECK(rebuilds > 5);
+}

@@ -1,0 +1,380 @@
+// Tests of the output layer: .vtu content and encoding read back through VTK,
+// .pvd text, JSON text, and the all-or-nothing guarantee of atomic writes.
+#include <catch2/catch.hpp>
+
+#include <vtkCellType.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkType.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "output/atomic_file.hpp"
+#include "output/frame.hpp"
+#include "output/pvd_series.hpp"
+#include "output/summary_json.hpp"
+#include "output/vtu_writer.hpp"
+
+namespace fs = std::filesystem;
+using namespace sph::output;
+
+namespace {
+
+// A fresh empty directory, removed with its content at scope exit.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    static int serial = 0;
+    path = fs::temp_directory_path() /
+           ("sph_output_test_" + std::to_string(::getpid()) + "_" + std::to_string(serial++));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  // Names of all entries in the directory (to detect leftover temporaries).
+  std::vector<std::string> listing() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename().string());
+    return names;
+  }
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+vtkSmartPointer<vtkUnstructuredGrid> read_vtu(const fs::path& file) {
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  REQUIRE(reader->GetErrorCode() == 0);
+  vtkSmartPointer<vtkUnstructuredGrid> grid = reader->GetOutput();
+  REQUIRE(grid != nullptr);
+  return grid;
+}
+
+// Every cell is a VTK_VERTEX and cell i holds exactly point i.
+void check_vertex_cells(vtkUnstructuredGrid* grid, vtkIdType n) {
+  REQUIRE(grid->GetNumberOfCells() == n);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < n; ++c) {
+    REQUIRE(grid->GetCellType(c) == VTK_VERTEX);
+    grid->GetCellPoints(c, ids);
+    REQUIRE(ids->GetNumberOfIds() == 1);
+    REQUIRE(ids->GetId(0) == c);
+  }
+}
+
+// The Float64 array `name` has `comps` components and, component by
+// component, the bits of expected(p, c).
+template <class F>
+void check_real_array(vtkUnstructuredGrid* grid, const char* name, int comps, vtkIdType n,
+                      F expected) {
+  vtkDataArray* a = grid->GetPointData()->GetArray(name);
+  REQUIRE(a != nullptr);
+  REQUIRE(a->GetDataType() == VTK_DOUBLE);
+  REQUIRE(a->GetNumberOfComponents() == comps);
+  REQUIRE(a->GetNumberOfTuples() == n);
+  const auto* v = static_cast<const double*>(a->GetVoidPointer(0));
+  for (vtkIdType p = 0; p < n; ++p)
+    for (int c = 0; c < comps; ++c) REQUIRE(same_bits(v[comps * p + c], expected(p, c)));
+}
+
+void check_int_array(vtkUnstructuredGrid* grid, const char* name,
+                     const std::vector<std::int64_t>& expected) {
+  vtkDataArray* a = grid->GetPointData()->GetArray(name);
+  REQUIRE(a != nullptr);
+  REQUIRE(a->GetDataType() == VTK_TYPE_INT64);
+  REQUIRE(a->GetNumberOfComponents() == 1);
+  REQUIRE(a->GetNumberOfTuples() == static_cast<vtkIdType>(expected.size()));
+  const auto* v = static_cast<const std::int64_t*>(a->GetVoidPointer(0));
+  for (std::size_t p = 0; p < expected.size(); ++p) REQUIRE(v[p] == expected[p]);
+}
+
+}  // namespace
+
+TEST_CASE("2D frame round-trips through a binary, zlib-compressed .vtu", "[vtu]") {
+  TempDir dir;
+  const std::size_t n = 5;
+  std::vector<double> pos, vel, rho;
+  std::vector<std::int64_t> id, mat;
+  for (std::size_t p = 0; p < n; ++p) {
+    pos.push_back(1.0 / 3.0 + p);
+    pos.push_back(-0.1 * p + 1e-300);
+    vel.push_back(std::sqrt(2.0) * p);
+    vel.push_back(-1.0 / 7.0 - p);
+    rho.push_back(1000.0 + std::exp(-double(p)));
+    id.push_back(std::int64_t(1) << 40 | std::int64_t(p));  // beyond 32 bits on purpose
+    mat.push_back(p % 2 ? -3 : 7);
+  }
+  Frame f;
+  f.time = 0.12345678901234567;
+  f.step = 42;
+  f.n = n;
+  f.dim = 2;
+  f.positions = pos.data();
+  f.real_fields.push_back({"density", 1, rho.data()});
+  f.real_fields.push_back({"velocity", 2, vel.data()});
+  f.int_fields.push_back({"id", id.data()});
+  f.int_fields.push_back({"material", mat.data()});
+
+  const fs::path file = dir.path / "frame_000042.vtu";
+  write_vtu(file, f);
+  REQUIRE(dir.listing() == std::vector<std::string>{"frame_000042.vtu"});
+
+  auto grid = read_vtu(file);
+  REQUIRE(grid->GetNumberOfPoints() == vtkIdType(n));
+  REQUIRE(grid->GetPoints()->GetDataType() == VTK_DOUBLE);
+  for (vtkIdType p = 0; p < vtkIdType(n); ++p) {
+    double x[3];
+    grid->GetPoint(p, x);
+    REQUIRE(same_bits(x[0], pos[2 * p]));
+    REQUIRE(same_bits(x[1], pos[2 * p + 1]));
+    REQUIRE(same_bits(x[2], 0.0));
+  }
+  check_vertex_cells(grid, vtkIdType(n));
+
+  REQUIRE(grid->GetPointData()->GetNumberOfArrays() == 4);
+  check_real_array(grid, "density", 1, n, [&](vtkIdType p, int) { return rho[p]; });
+  check_real_array(grid, "velocity", 3, n,
+                   [&](vtkIdType p, int c) { return c < 2 ? vel[2 * p + c] : 0.0; });
+  check_int_array(grid, "id", id);
+  check_int_array(grid, "material", mat);
+
+  vtkDataArray* t = grid->GetFieldData()->GetArray("TimeValue");
+  REQUIRE(t != nullptr);
+  REQUIRE(t->GetDataType() == VTK_DOUBLE);
+  REQUIRE(t->GetNumberOfTuples() == 1);
+  REQUIRE(same_bits(t->GetTuple1(0), f.time));
+  vtkDataArray* cycle = grid->GetFieldData()->GetArray("CYCLE");
+  REQUIRE(cycle != nullptr);
+  REQUIRE(cycle->GetDataType() == VTK_INT);
+  REQUIRE(cycle->GetTuple1(0) == 42.0);
+
+  const std::string text = slurp(file);
+  CHECK(text.find("format=\"binary\"") != std::string::npos);
+  CHECK(text.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos);
+  CHECK(text.find("AppendedData") == std::string::npos);
+  CHECK(text.find("format=\"appended\"") == std::string::npos);
+}
+
+TEST_CASE("1D frame: points and vectors are padded with zeros", "[vtu]") {
+  TempDir dir;
+  const std::vector<double> x{-1.5, 0.0, 2.25};
+  const std::vector<double> u{0.5, -0.25, 1.0 / 3.0};
+  const std::vector<double> p{1.0, 0.1, 1e5};
+  Frame f;
+  f.time = 2.5;
+  f.step = 7;
+  f.n = x.size();
+  f.dim = 1;
+  f.positions = x.data();
+  RealField vel{"velocity", 1, u.data()};
+  vel.vector = true;
+  f.real_fields.push_back(vel);
+  f.real_fields.push_back({"pressure", 1, p.data()});
+
+  const fs::path file = dir.path / "line.vtu";
+  write_vtu(file, f);
+  auto grid = read_vtu(file);
+  REQUIRE(grid->GetNumberOfPoints() == 3);
+  for (vtkIdType i = 0; i < 3; ++i) {
+    double q[3];
+    grid->GetPoint(i, q);
+    REQUIRE(same_bits(q[0], x[i]));
+    REQUIRE(same_bits(q[1], 0.0));
+    REQUIRE(same_bits(q[2], 0.0));
+  }
+  check_vertex_cells(grid, 3);
+  check_real_array(grid, "velocity", 3, 3, [&](vtkIdType i, int c) { return c == 0 ? u[i] : 0.0; });
+  check_real_array(grid, "pressure", 1, 3, [&](vtkIdType i, int) { return p[i]; });
+  REQUIRE(same_bits(grid->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), 2.5));
+}
+
+TEST_CASE("an empty frame is a valid file with no points", "[vtu]") {
+  TempDir dir;
+  Frame f;
+  f.dim = 3;
+  const fs::path file = dir.path / "empty.vtu";
+  write_vtu(file, f);
+  auto grid = read_vtu(file);
+  REQUIRE(grid->GetNumberOfPoints() == 0);
+  REQUIRE(grid->GetNumberOfCells() == 0);
+}
+
+TEST_CASE("write_vtu rejects malformed frames and reports unwritable files", "[vtu]") {
+  TempDir dir;
+  const std::vector<double> x{0.0, 1.0};
+  Frame f;
+  f.n = 1;
+  f.dim = 2;
+  f.positions = x.data();
+  f.real_fields.push_back({"a", 1, x.data()});
+  f.real_fields.push_back({"a", 1, x.data()});
+  REQUIRE_THROWS_AS(write_vtu(dir.path / "dup.vtu", f), std::invalid_argument);
+  f.real_fields.pop_back();
+  f.dim = 4;
+  REQUIRE_THROWS_AS(write_vtu(dir.path / "dim.vtu", f), std::invalid_argument);
+  f.dim = 2;
+  REQUIRE(dir.listing().empty());
+
+  // A directory that does not exist: VTK cannot open the file.
+  const fs::path bad = dir.path / "no_such_dir" / "f.vtu";
+  vtkObject::GlobalWarningDisplayOff();  // VTK would print its own error too
+  try {
+    write_vtu(bad, f);
+    FAIL("write_vtu into a missing directory did not throw");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()).find(bad.string()) != std::string::npos);
+  }
+  vtkObject::GlobalWarningDisplayOn();
+  REQUIRE(dir.listing().empty());
+}
+
+TEST_CASE("PvdSeries rewrites a complete collection after each add", "[pvd]") {
+  TempDir dir;
+  const fs::path pvd = dir.path / "run.pvd";
+  PvdSeries series(pvd);
+  REQUIRE_FALSE(fs::exists(pvd));
+
+  series.add(0.0, "run_0000.vtu");
+  series.add(0.1, "run_0001.vtu");
+  {
+    const std::string text = slurp(pvd);
+    std::size_t count = 0;
+    for (auto at = text.find("<DataSet "); at != std::string::npos; at = text.find("<DataSet ", at + 1))
+      ++count;
+    REQUIRE(count == 2);
+  }
+  series.add(1.0 / 3.0, "sub dir/run_0002.vtu");
+
+  const std::string text = slurp(pvd);
+  REQUIRE(text.find("<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">") !=
+          std::string::npos);
+  const std::vector<std::string> lines{
+      "<DataSet timestep=\"0\" group=\"\" part=\"0\" file=\"run_0000.vtu\"/>",
+      "<DataSet timestep=\"0.10000000000000001\" group=\"\" part=\"0\" file=\"run_0001.vtu\"/>",
+      "<DataSet timestep=\"0.33333333333333331\" group=\"\" part=\"0\" file=\"sub dir/run_0002.vtu\"/>"};
+  std::size_t previous = 0;
+  for (const std::string& line : lines) {
+    const auto at = text.find(line);
+    REQUIRE(at != std::string::npos);
+    REQUIRE(at >= previous);  // in insertion order
+    previous = at;
+  }
+  std::size_t count = 0;
+  for (auto at = text.find("<DataSet "); at != std::string::npos; at = text.find("<DataSet ", at + 1))
+    ++count;
+  REQUIRE(count == 3);
+  REQUIRE(text.find("<Collection>") < text.find("<DataSet "));
+  REQUIRE(text.find("</Collection>") > text.rfind("<DataSet "));
+  REQUIRE(text.find("</VTKFile>") != std::string::npos);
+
+  REQUIRE(series.entries().size() == 3);
+  REQUIRE(series.entries()[1].first == 0.1);
+  REQUIRE(series.entries()[2].second == "sub dir/run_0002.vtu");
+  REQUIRE(dir.listing() == std::vector<std::string>{"run.pvd"});
+  REQUIRE_THROWS_AS(series.add(std::nan(""), "x.vtu"), std::invalid_argument);
+  REQUIRE(series.entries().size() == 3);
+}
+
+TEST_CASE("JsonObject dumps ordered, escaped, exact text", "[json]") {
+  JsonObject inner;
+  inner.set("note", "say \"hi\"\nbye\\")
+      .set("bad", std::numeric_limits<double>::quiet_NaN())
+      .set("empty", JsonObject{});
+  JsonObject o;
+  o.set("name", "run")
+      .set("n", 5)
+      .set("big", std::int64_t(1) << 53 | 1)
+      .set("ok", true)
+      .set("h", 0.1)
+      .set("v", std::vector<double>{1.0, 2.5, -std::numeric_limits<double>::infinity()})
+      .set("inner", inner)
+      .set("tab", std::string("a\tb\x01"));
+  o.set("n", std::size_t(6));  // replaces in place, keeps position
+
+  const std::string expected =
+      "{\n"
+      "  \"name\": \"run\",\n"
+      "  \"n\": 6,\n"
+      "  \"big\": 9007199254740993,\n"
+      "  \"ok\": true,\n"
+      "  \"h\": 0.10000000000000001,\n"
+      "  \"v\": [1, 2.5, null],\n"
+      "  \"inner\": {\n"
+      "    \"note\": \"say \\\"hi\\\"\\nbye\\\\\",\n"
+      "    \"bad\": null,\n"
+      "    \"empty\": {}\n"
+      "  },\n"
+      "  \"tab\": \"a\\tb\\u0001\"\n"
+      "}";
+  REQUIRE(o.dump() == expected);
+  REQUIRE(inner.dump(0) == "{\"note\":\"say \\\"hi\\\"\\nbye\\\\\",\"bad\":null,\"empty\":{}}");
+  REQUIRE(o.size() == 8);
+  REQUIRE(JsonObject{}.dump() == "{}");
+  REQUIRE_THROWS_AS(JsonObject{}.set("u", std::uint64_t(1) << 63), std::out_of_range);
+
+  TempDir dir;
+  write_json_atomically(dir.path / "summary.json", o);
+  REQUIRE(slurp(dir.path / "summary.json") == expected + "\n");
+}
+
+TEST_CASE("a failed atomic write leaves the target unchanged and no temporary", "[atomic]") {
+  TempDir dir;
+  const fs::path target = dir.path / "data.txt";
+  write_text_atomically(target, "old content");
+  REQUIRE(slurp(target) == "old content");
+
+  fs::path seen_tmp;
+  try {
+    write_file_atomically(target, [&](const fs::path& tmp) {
+      seen_tmp = tmp;
+      std::ofstream(tmp) << "half of the new";
+      throw std::runtime_error("boom");
+    });
+    FAIL("the exception was swallowed");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    CHECK(what.find(target.string()) != std::string::npos);
+    CHECK(what.find("boom") != std::string::npos);
+  }
+  REQUIRE(seen_tmp.parent_path() == target.parent_path());
+  REQUIRE(slurp(target) == "old content");
+  REQUIRE_FALSE(fs::exists(seen_tmp));
+  REQUIRE(dir.listing() == std::vector<std::string>{"data.txt"});
+
+  // A callback that produces nothing is a failure too (the rename fails).
+  REQUIRE_THROWS_AS(write_file_atomically(target, [](const fs::path&) {}), std::runtime_error);
+  REQUIRE(slurp(target) == "old content");
+
+  write_text_atomically(target, "new content");
+  REQUIRE(slurp(target) == "new content");
+  REQUIRE(dir.listing() == std::vector<std::string>{"data.txt"});
+}

@@ -1,0 +1,11 @@
+# physics/: particle table, kernel, EOS, viscosity, the SPH equations, the
+# integrator, smoothing-length rules. Depends on neighbour/ (pair-list contract).
+add_library(sph_physics STATIC eos.cpp)
+target_include_directories(sph_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sph_physics PUBLIC sph_neighbour Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+if(BUILD_TESTING)
+  add_executable(test_physics tests/main.cpp tests/test_kernel.cpp tests/test_eos.cpp tests/test_equations.cpp)
+  target_link_libraries(test_physics PRIVATE sph_physics Catch2::Catch2)
+  catch_discover_tests(test_physics)
+endif()

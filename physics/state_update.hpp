@@ -1,0 +1,98 @@
+#pragma once
+// Per-particle updates that are not pair terms: the EOS over the particle
+// table, the time step, conservation totals and the finiteness check.
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "physics/eos.hpp"
+#include "physics/particles.hpp"
+
+namespace sph::physics {
+
+/// Pressure and sound speed of every particle from its material's EOS. The
+/// variant is visited once per material, so the per-particle loop is a direct
+/// call the compiler can inline.
+template <int Dim>
+void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_material) {
+  const std::size_t n = p.size();
+  for (std::size_t k = 0; k < eos_of_material.size(); ++k) {
+    std::visit(
+        [&](const auto& eos) {
+#pragma omp parallel for schedule(static)
+          for (std::size_t i = 0; i < n; ++i) {
+            if (p.material[i] != static_cast<std::int64_t>(k)) continue;
+            const EosState s = eos(p.rho[i], p.e[i]);
+            p.pressure[i] = s.pressure;
+            p.sound_speed[i] = s.sound_speed;
+          }
+        },
+        eos_of_material[k]);
+  }
+}
+
+/// The paper's time step dt = C min_i h_i / (c_i + v_max), v_max = max_i |v_i|.
+template <int Dim>
+double courant_time_step(const Particles<Dim>& p, double courant) {
+  const std::size_t n = p.size();
+  double v2_max = 0.0;
+#pragma omp parallel for reduction(max : v2_max) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) v2_max = std::fmax(v2_max, p.v[i].squaredNorm());
+  const double v_max = std::sqrt(v2_max);
+  double dt = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : dt) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) dt = std::fmin(dt, p.h[i] / (p.sound_speed[i] + v_max));
+  return courant * dt;
+}
+
+template <int Dim>
+struct Totals {
+  double mass = 0.0;
+  Eigen::Matrix<double, Dim, 1> momentum = Eigen::Matrix<double, Dim, 1>::Zero();
+  double kinetic_energy = 0.0;
+  double internal_energy = 0.0;
+  double energy() const { return kinetic_energy + internal_energy; }
+};
+
+/// Conserved totals, summed serially in particle order (reproducible).
+template <int Dim>
+Totals<Dim> totals(const Particles<Dim>& p) {
+  Totals<Dim> t;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    t.mass += p.m[i];
+    t.momentum += p.m[i] * p.v[i];
+    t.kinetic_energy += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    t.internal_energy += p.m[i] * p.e[i];
+  }
+  return t;
+}
+
+/// The first particle whose state is not finite (or whose density is not
+/// positive), with the offending field; nullopt when all are sane.
+struct BadParticle {
+  std::size_t index;
+  std::string field;
+  double value;
+};
+
+template <int Dim>
+std::optional<BadParticle> find_bad_particle(const Particles<Dim>& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int a = 0; a < Dim; ++a) {
+      if (!std::isfinite(p.x[i][a])) return BadParticle{i, "position", p.x[i][a]};
+      if (!std::isfinite(p.v[i][a])) return BadParticle{i, "velocity", p.v[i][a]};
+    }
+    if (!(p.rho[i] > 0.0) || !std::isfinite(p.rho[i])) return BadParticle{i, "density", p.rho[i]};
+    if (!std::isfinite(p.e[i])) return BadParticle{i, "specific_internal_energy", p.e[i]};
+    if (!(p.h[i] > 0.0) || !std::isfinite(p.h[i])) return BadParticle{i, "smoothing_length", p.h[i]};
+    if (!std::isfinite(p.pressure[i])) return BadParticle{i, "pressure", p.pressure[i]};
+    if (!std::isfinite(p.sound_speed[i])) return BadParticle{i, "sound_speed", p.sound_speed[i]};
+  }
+  return std::nullopt;
+}
+
+}  // namespace sph::physics

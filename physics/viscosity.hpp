@@ -1,0 +1,23 @@
+#pragma once
+// Monaghan (1988) artificial viscosity, the paper's eqs. (6)–(8):
+//   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij   if v_ij . x_ij < 0, else 0,
+//   mu_ij = h v_ij . x_ij / (x_ij^2 + epsilon h^2),
+//   c_ij = (c_i + c_j)/2,  rho_ij = (rho_i + rho_j)/2.
+// h is the pair's symmetrised smoothing length (h_i + h_j)/2.
+
+namespace sph::physics {
+
+struct MonaghanViscosity {
+  double alpha = 1.0;
+  double beta = 0.5;
+  double epsilon = 0.01;
+
+  /// Pi_ij from v_ij . x_ij, |x_ij|^2, h_ij, c_i + c_j and rho_i + rho_j.
+  double operator()(double vr, double r2, double h, double c_sum, double rho_sum) const {
+    const double mu = h * vr / (r2 + epsilon * h * h);        // eq. (7)
+    const double pi = (-alpha * 0.5 * c_sum * mu + beta * mu * mu) / (0.5 * rho_sum);  // eqs. (6), (8)
+    return vr < 0.0 ? pi : 0.0;
+  }
+};
+
+}  // namespace sph::physics

@@ -1,0 +1,14 @@
+# src/: the driver (deck, units, set-up, run loop, CLI). Ties the layers together.
+add_library(sph_driver STATIC units.cpp deck.cpp simulation.cpp run.cpp)
+target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
+
+add_executable(sph main.cpp)
+target_link_libraries(sph PRIVATE sph_driver CLI11::CLI11)
+
+if(BUILD_TESTING)
+  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp)
+  target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2)
+  target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(test_driver WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()

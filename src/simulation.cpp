@@ -1,0 +1,188 @@
+#include "src/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "output/pvd_series.hpp"
+#include "output/summary_json.hpp"
+#include "output/vtu_writer.hpp"
+#include "src/setup.hpp"
+#include "src/snapshot.hpp"
+
+namespace sph::driver {
+
+namespace {
+
+std::vector<double> as_vector(const Eigen::MatrixXd& m) { return {m.data(), m.data() + m.size()}; }
+
+template <int Dim>
+output::JsonObject totals_json(const physics::Totals<Dim>& t) {
+  output::JsonObject o;
+  o.set("mass", t.mass);
+  o.set("momentum", as_vector(t.momentum));
+  o.set("kinetic_energy", t.kinetic_energy);
+  o.set("internal_energy", t.internal_energy);
+  o.set("total_energy", t.energy());
+  return o;
+}
+
+}  // namespace
+
+template <int Dim, class Kernel, class Form>
+Simulation<Dim, Kernel, Form>::Simulation(const Deck& deck)
+    : deck_(deck), p_(particles_from_deck<Dim>(deck)) {
+  for (const MaterialSpec& m : deck_.materials) eos_.push_back(m.eos);
+  neighbours_.set_skin(deck_.neighbour_skin * interaction_radius());
+  evaluate();
+  check_state();
+}
+
+template <int Dim, class Kernel, class Form>
+double Simulation<Dim, Kernel, Form>::interaction_radius() const {
+  double h_max = 0.0;
+  for (double h : p_.h) h_max = std::max(h_max, h);
+  return Kernel::support * h_max;
+}
+
+template <int Dim, class Kernel, class Form>
+void Simulation<Dim, Kernel, Form>::evaluate() {
+  const double t0 = omp_get_wtime();
+  physics::update_eos(p_, eos_);
+  const double t1 = omp_get_wtime();
+  neighbours_.update(p_.x[0].data(), p_.size(), interaction_radius());
+  const double t2 = omp_get_wtime();
+  pair_rates_.compute(p_, neighbours_.pairs(), deck_.viscosity);
+  smoothing_rule_.rates(p_);
+  const double t3 = omp_get_wtime();
+  shares_.integrate += t1 - t0;
+  shares_.neighbour += t2 - t1;
+  shares_.pair += t3 - t2;
+}
+
+template <int Dim, class Kernel, class Form>
+void Simulation<Dim, Kernel, Form>::advance(double dt) {
+  const double t0 = omp_get_wtime();
+  double inside = shares_.neighbour + shares_.pair + shares_.integrate;
+  integrator_.step(p_, dt, [this](physics::Particles<Dim>&) { evaluate(); });
+  physics::update_eos(p_, eos_);
+  time_ += dt;
+  ++step_;
+  check_state();
+  inside = shares_.neighbour + shares_.pair + shares_.integrate - inside;
+  shares_.integrate += omp_get_wtime() - t0 - inside;
+}
+
+template <int Dim, class Kernel, class Form>
+void Simulation<Dim, Kernel, Form>::check_state() const {
+  if (const auto bad = physics::find_bad_particle(p_)) {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "state is not physical at step " << step_ << ", t = " << time_ << " s: particle id " << p_.id[bad->index]
+        << " (material '" << deck_.materials[p_.material[bad->index]].name << "', at";
+    for (int a = 0; a < Dim; ++a) msg << (a ? ", " : " (") << p_.x[bad->index][a];
+    msg << ") m) has " << bad->field << " = " << bad->value;
+    throw RunError(msg.str());
+  }
+}
+
+template <int Dim, class Kernel, class Form>
+RunResult<Dim> Simulation<Dim, Kernel, Form>::run(const RunOptions& options) {
+  namespace fs = std::filesystem;
+  RunResult<Dim> result;
+  const double wall0 = omp_get_wtime();
+  shares_ = TimeShares{};
+  const long max_steps = options.max_steps.value_or(deck_.max_steps);
+  const fs::path dir = options.out.value_or(deck_.output_directory);
+  const bool snapshots = deck_.output_enabled && !options.no_output;
+  const std::string stem = deck_.file.stem().string();
+  fs::create_directories(dir);
+  std::optional<output::PvdSeries> series;
+  if (snapshots) series.emplace(dir / (stem + ".pvd"));
+
+  auto write_snapshot = [&] {
+    const double t0 = omp_get_wtime();
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%06zu.vtu", stem.c_str(), result.snapshots.size());
+    output::write_vtu(dir / name, frame_of(p_, time_, step_));
+    series->add(time_, name);
+    result.snapshots.push_back(dir / name);
+    shares_.output += omp_get_wtime() - t0;
+  };
+
+  result.start = physics::totals(p_);
+  std::string status = "completed";
+  int next_output = 1;
+  const double end = deck_.end_time;
+  const double eps = 1e-12 * end;
+  try {
+    if (snapshots) write_snapshot();
+    while (time_ < end - eps && step_ < max_steps) {
+      const double next_time = std::min(end, next_output * deck_.output_interval);
+      double dt = time_step();
+      if (time_ + dt > next_time - eps) dt = next_time - time_;
+      advance(dt);
+      if (time_ >= next_time - eps) {
+        if (snapshots) write_snapshot();
+        while (next_output * deck_.output_interval <= time_ + eps) ++next_output;
+      }
+      if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
+        std::cout << "step " << step_ << "  t = " << time_ << "  dt = " << dt << "  pairs "
+                  << neighbours_.pairs().pairs() << "\n" << std::flush;
+    }
+    if (snapshots && (series->entries().empty() || series->entries().back().first < time_)) write_snapshot();
+  } catch (const RunError& e) {
+    status = std::string("failed: ") + e.what();
+  }
+
+  result.steps = step_;
+  result.time = time_;
+  result.end = physics::totals(p_);
+  result.wall_seconds = omp_get_wtime() - wall0;
+  shares_.total = result.wall_seconds;
+  result.shares = shares_;
+  result.neighbour_builds = neighbours_.builds();
+  result.pairs = neighbours_.pairs().pairs();
+
+  output::JsonObject summary;
+  summary.set("deck", deck_.file.string());
+  summary.set("title", deck_.title);
+  summary.set("status", status);
+  summary.set("dimension", static_cast<long>(Dim));
+  summary.set("particles", static_cast<long>(p_.size()));
+  summary.set("threads", static_cast<long>(omp_get_max_threads()));
+  summary.set("steps", result.steps);
+  summary.set("time", result.time);
+  summary.set("end_time", deck_.end_time);
+  summary.set("wall_seconds", result.wall_seconds);
+  summary.set("cycles_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0);
+  summary.set("particle_cycles_per_second",
+              result.wall_seconds > 0 ? result.steps * static_cast<double>(p_.size()) / result.wall_seconds : 0.0);
+  summary.set("neighbour_builds", static_cast<long>(result.neighbour_builds));
+  summary.set("pairs", static_cast<long>(result.pairs));
+  summary.set("snapshots", static_cast<long>(result.snapshots.size()));
+  output::JsonObject shares;
+  shares.set("neighbour", shares_.neighbour);
+  shares.set("pair", shares_.pair);
+  shares.set("integrate", shares_.integrate);
+  shares.set("output", shares_.output);
+  summary.set("seconds", shares);
+  summary.set("start", totals_json(result.start));
+  summary.set("end", totals_json(result.end));
+  output::write_json_atomically(dir / "summary.json", summary);
+  if (status != "completed") throw RunError(status.substr(8));
+  return result;
+}
+
+template class Simulation<1, physics::CubicSpline<1>, physics::PaperForm>;
+template class Simulation<2, physics::CubicSpline<2>, physics::PaperForm>;
+template class Simulation<3, physics::CubicSpline<3>, physics::PaperForm>;
+template class Simulation<1, physics::CubicSpline<1>, physics::VolumeForm>;
+template class Simulation<2, physics::CubicSpline<2>, physics::VolumeForm>;
+template class Simulation<3, physics::CubicSpline<3>, physics::VolumeForm>;
+
+}  // namespace sph::driver
