@@ -1,6 +1,8 @@
 #include "src/deck.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -231,12 +233,9 @@ void apply_override(toml::table& root, const std::string& text, Source& src) {
         here = table->get(part);
       }
     } else if (auto* array = here->as_array()) {
-      std::size_t index = 0;
-      try {
-        index = std::stoul(part);
-      } catch (const std::exception&) {
+      if (part.empty() || !std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); }))
         throw DeckError(src.file + ": --set " + path + ": '" + part + "' must be an index into the array");
-      }
+      const std::size_t index = std::stoul(part);
       if (index >= array->size())
         throw DeckError(src.file + ": --set " + path + ": index " + part + " is past the end (the deck has " +
                         std::to_string(array->size()) + ")");
@@ -342,6 +341,7 @@ std::string describe_deck_keys() {
 
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   Source src{file.string(), {}};
+  if (!std::ifstream(file)) throw DeckError(src.file + ": cannot read the deck (no such file, or not readable)");
   toml::table root;
   try {
     root = toml::parse_file(file.string());
@@ -366,8 +366,9 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
   Section c(subtable(root, "case", src), "case", "case", src);
   c.reject_unknown();
   deck.title = c.string("title");
-  deck.dimension = static_cast<int>(c.integer("dimension"));
-  c.require(deck.dimension >= 1 && deck.dimension <= 3, "dimension", "1, 2 or 3", deck.dimension);
+  const long dimension = c.integer("dimension");
+  c.require(dimension >= 1 && dimension <= 3, "dimension", "1, 2 or 3", static_cast<double>(dimension));
+  deck.dimension = static_cast<int>(dimension);
   const std::size_t dim = static_cast<std::size_t>(deck.dimension);
 
   Section n(subtable(root, "numerics", src), "numerics", "numerics", src);

@@ -6,18 +6,12 @@ namespace sph::driver {
 
 namespace {
 
-template <int Dim, class Form>
-RunReport run_with(const Deck& deck, const RunOptions& options) {
-  // deck.kernel was validated to be "cubic_spline", the only kernel so far.
-  Simulation<Dim, physics::CubicSpline<Dim>, Form> sim(deck);
-  const auto r = sim.run(options);
-  return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().size(), r.shares};
-}
-
 template <int Dim>
 RunReport run_dim(const Deck& deck, const RunOptions& options) {
-  if (deck.formulation == "volume") return run_with<Dim, physics::VolumeForm>(deck, options);
-  return run_with<Dim, physics::PaperForm>(deck, options);
+  return with_simulation<Dim>(deck, [&](auto& sim) {
+    const auto r = sim.run(options);
+    return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().size(), r.shares};
+  });
 }
 
 }  // namespace

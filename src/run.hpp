@@ -15,4 +15,17 @@ struct RunReport {
 
 RunReport run_deck(const Deck& deck, const RunOptions& options);
 
+/// Build the Simulation<Dim, kernel, form> the deck names and hand it to
+/// f(sim); returns f's result. The one place deck strings become types.
+template <int Dim, class F>
+decltype(auto) with_simulation(const Deck& deck, F&& f) {
+  // deck.kernel was validated to be "cubic_spline", the only kernel so far.
+  if (deck.formulation == "volume") {
+    Simulation<Dim, physics::CubicSpline<Dim>, physics::VolumeForm> sim(deck);
+    return f(sim);
+  }
+  Simulation<Dim, physics::CubicSpline<Dim>, physics::PaperForm> sim(deck);
+  return f(sim);
+}
+
 }  // namespace sph::driver

@@ -19,3 +19,18 @@ endif()
 # ---------------------------------------------------------------------------
 # More validation targets (drivers, e.g. Sod) go below this line.
 # ---------------------------------------------------------------------------
+
+# The Sod shock tube: run the deck, measure against the exact solution.
+add_library(sph_sod STATIC sod.cpp)
+target_link_libraries(sph_sod PUBLIC sph_validation sph_driver)
+
+add_executable(sod_validation sod_validation.cpp)
+target_link_libraries(sod_validation PRIVATE sph_sod CLI11::CLI11)
+target_compile_definitions(sod_validation PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(BUILD_TESTING)
+  add_executable(test_sod tests/main.cpp tests/test_sod.cpp)
+  target_link_libraries(test_sod PRIVATE sph_sod Catch2::Catch2)
+  target_compile_definitions(test_sod PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(test_sod WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()

@@ -1,1 +1,195 @@
+// Whole runs on a small Cu/Al impact: conservation, thread independence,
+// the stop on a non-finite state, and the files a run leaves.
 #include <catch2/catch.hpp>
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include "src/deck.hpp"
+#include "src/run.hpp"
+#include "src/simulation.hpp"
+
+using namespace sph;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("sph_test_run_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// A copper block (12 x 6) hitting a plate (40 x 5) of `plate` at 5 km/s.
+fs::path small_impact_deck(const std::string& formulation, const std::string& plate = "aluminium") {
+  const fs::path file = scratch("deck_" + formulation + plate) / "small_impact.toml";
+  std::ofstream(file) << R"(
+[case]
+title = "small Cu/Al impact"
+dimension = 2
+[numerics]
+formulation = ")" << formulation << R"("
+end_time = "2 us"
+[output]
+interval = "0.1 us"
+[[material]]
+name = "copper"
+eos = "mie_gruneisen"
+library = "copper"
+[[material]]
+name = "aluminium"
+eos = "mie_gruneisen"
+library = "aluminium"
+[[block]]
+material = "copper"
+lower = ["-1.2 mm", "0 mm"]
+count = [12, 6]
+spacing = "0.2 mm"
+velocity = ["0 m/s", "-5 km/s"]
+[[block]]
+material = ")" << plate << R"("
+lower = ["-4 mm", "-1 mm"]
+count = [40, 5]
+spacing = "0.2 mm"
+)";
+  return file;
+}
+
+template <class Sim>
+void run_steps(Sim& sim, int steps) {
+  for (int k = 0; k < steps; ++k) sim.advance(sim.time_step());
+}
+
+}  // namespace
+
+TEST_CASE("small impact conserves momentum to round-off and energy to 3e-4", "[run][conservation]") {
+  // The printed form (paper) is run on copper-on-copper: across the Cu/Al
+  // density jump its energy equation drives e < 0 and the run fails
+  // (physics/equations.hpp), which is why the Cu/Al deck uses the volume form.
+  for (const auto& [form, plate] : {std::pair{"paper", "copper"}, std::pair{"volume", "aluminium"}}) {
+    INFO("formulation " << form << ", plate " << plate);
+    const auto deck = driver::load_deck(small_impact_deck(form, plate));
+    driver::with_simulation<2>(deck, [&](auto& sim) {
+      const auto start = physics::totals(sim.particles());
+      run_steps(sim, 200);
+      const auto end = physics::totals(sim.particles());
+      REQUIRE(sim.time() > 0.3e-6);
+      // Momentum: each pair's exchange is equal and opposite; measured drift
+      // ~1e-16 relative. Bound 1e-13 of the initial momentum.
+      CHECK((end.momentum - start.momentum).norm() < 1e-13 * start.momentum.norm());
+      CHECK(end.mass == start.mass);
+      // Total energy: the semi-discrete equations conserve it exactly; the
+      // leapfrog does to O(dt^2). Measured after 200 cycles (2026-12-13):
+      // paper (Cu on Cu) 1.24e-4, volume (Cu on Al) 1.61e-4 relative; momentum
+      // 2.2e-16 and 4.4e-16. Bound 3e-4.
+      CHECK(std::abs(end.energy() - start.energy()) < 3e-4 * start.energy());
+      // Something happened: the impact converted kinetic into internal energy.
+      CHECK(end.internal_energy > 0.05 * start.energy());
+      return 0;
+    });
+  }
+}
+
+TEST_CASE("1 and 2 threads give bitwise identical states", "[run][threads]") {
+  const auto deck = driver::load_deck(small_impact_deck("volume"));
+  const int saved = omp_get_max_threads();
+  auto run_on = [&](int threads) {
+    omp_set_num_threads(threads);
+    driver::Simulation<2, physics::CubicSpline<2>, physics::VolumeForm> sim(deck);
+    run_steps(sim, 120);
+    return sim.particles();
+  };
+  const auto one = run_on(1);
+  const auto two = run_on(2);
+  omp_set_num_threads(saved);
+  REQUIRE(one.size() == two.size());
+  one.for_each_field([&](const physics::FieldInfo& info, const auto& field) {
+    INFO("field " << info.name);
+    two.for_each_field([&](const physics::FieldInfo& other, const auto& field2) {
+      if (std::string(info.name) != other.name) return;
+      using A = std::decay_t<decltype(field)>;
+      using B = std::decay_t<decltype(field2)>;
+      if constexpr (std::is_same_v<A, B>) {
+        REQUIRE(std::memcmp(field.data(), field2.data(), field.size() * sizeof(typename A::value_type)) == 0);
+      }
+    });
+  });
+}
+
+TEST_CASE("a non-finite state stops the run naming step, particle and field", "[run][errors]") {
+  const auto deck = driver::load_deck(small_impact_deck("paper"));
+  driver::Simulation<2> sim(deck);
+  run_steps(sim, 3);
+  sim.particles().e[0] = std::nan("");
+  try {
+    sim.advance(sim.time_step());
+    FAIL("no error");
+  } catch (const driver::RunError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("step 4") != std::string::npos);
+    INFO(what);
+    CHECK(what.find("particle id 0 ") != std::string::npos);
+    CHECK(what.find("copper") != std::string::npos);
+  }
+}
+
+TEST_CASE("a run writes a .pvd series of .vtu snapshots with every field, and summary.json", "[run][output]") {
+  const auto deck = driver::load_deck(small_impact_deck("volume"));
+  driver::RunOptions options;
+  options.quiet = true;
+  options.max_steps = 60;
+  options.out = scratch("output");
+  const auto report = driver::run_deck(deck, options);
+  CHECK(report.steps == 60);
+  const fs::path dir = *options.out;
+  std::ifstream pvd(dir / "small_impact.pvd");
+  std::stringstream pvd_text;
+  pvd_text << pvd.rdbuf();
+  CHECK(pvd_text.str().find("small_impact_000000.vtu") != std::string::npos);
+
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  reader->SetFileName((dir / "small_impact_000001.vtu").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  REQUIRE(grid->GetNumberOfPoints() == 12 * 6 + 40 * 5);
+  REQUIRE(grid->GetNumberOfCells() == grid->GetNumberOfPoints());
+  for (const char* name : {"density", "pressure", "velocity", "specific_internal_energy", "smoothing_length", "mass",
+                           "sound_speed", "material", "id"}) {
+    INFO("field " << name);
+    REQUIRE(grid->GetPointData()->GetArray(name) != nullptr);
+  }
+  CHECK(grid->GetPointData()->GetArray("velocity")->GetNumberOfComponents() == 3);
+  CHECK(grid->GetPointData()->GetArray("density")->GetDataType() == VTK_DOUBLE);
+
+  std::ifstream summary(dir / "summary.json");
+  std::stringstream s;
+  s << summary.rdbuf();
+  for (const char* key : {"\"steps\": 60", "\"cycles_per_second\"", "\"threads\"", "\"particles\": 272",
+                          "\"wall_seconds\"", "\"momentum\"", "\"total_energy\"", "\"status\": \"completed\""}) {
+    INFO(key);
+    CHECK(s.str().find(key) != std::string::npos);
+  }
+}
+
+TEST_CASE("a run without output writes no snapshot but still the summary", "[run][output]") {
+  const auto deck = driver::load_deck(small_impact_deck("volume"));
+  driver::RunOptions options;
+  options.quiet = true;
+  options.no_output = true;
+  options.max_steps = 5;
+  options.out = scratch("no_output");
+  driver::run_deck(deck, options);
+  CHECK(fs::exists(*options.out / "summary.json"));
+  CHECK(!fs::exists(*options.out / "small_impact.pvd"));
+  CHECK(!fs::exists(*options.out / "small_impact_000000.vtu"));
+}

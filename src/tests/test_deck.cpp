@@ -1,0 +1,641 @@
+// Tests of the input-deck parser (src/deck.hpp): the shipped decks, named
+// units, rejections with file:line: key messages, --set overrides and the key
+// listing. Decks are written from string literals to a temporary directory.
+#include <catch2/catch.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "src/deck.hpp"
+#include "src/units.hpp"
+
+namespace fs = std::filesystem;
+using sph::driver::Deck;
+using sph::driver::DeckError;
+using sph::driver::load_deck;
+using sph::driver::Quantity;
+
+namespace {
+
+/// A fresh directory under the system temporary directory, removed at the end.
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const fs::path p = fs::temp_directory_path() /
+                         ("sph_test_deck_" + std::to_string(rd()) + "_" + std::to_string(rd()));
+      std::error_code ec;
+      if (fs::create_directory(p, ec)) {
+        dir_ = p;
+        return;
+      }
+    }
+    throw std::runtime_error("cannot create a temporary directory");
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  /// Write `text` to `name` in the directory and return its path.
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + p.string());
+    return p;
+  }
+  const fs::path& path() const { return dir_; }
+
+ private:
+  fs::path dir_;
+};
+
+/// 1-based number of the first line of `text` containing `marker` (0: none).
+int line_of(const std::string& text, const std::string& marker) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(marker) != std::string::npos) return n;
+  return 0;
+}
+
+/// The DeckError message of loading `file`; fails the test if it loads.
+std::string load_error(const fs::path& file, const std::vector<std::string>& overrides = {}) {
+  try {
+    load_deck(file, overrides);
+  } catch (const DeckError& e) {
+    return e.what();
+  }
+  FAIL("load_deck accepted " << file.string() << " but should have thrown DeckError");
+  return {};
+}
+
+/// "<file>:<line>:" as DeckError messages write it.
+std::string at_line(const fs::path& file, int line) { return file.string() + ":" + std::to_string(line) + ":"; }
+
+const std::string kSodDeck = SPH_SOURCE_DIR "/cases/sod.toml";
+const std::string kImpactDeck = SPH_SOURCE_DIR "/cases/cu_al_impact.toml";
+
+// A small valid 1D deck; the tests below vary one part of it.
+const std::string kCase1D = R"(
+[case]
+title = "test"
+dimension = 1
+)";
+const std::string kNumerics = R"(
+[numerics]
+courant = 0.3
+end_time = 0.1
+)";
+const std::string kGas = R"(
+[[material]]
+name = "gas"
+eos = "ideal_gas"
+gamma = 1.4
+)";
+const std::string kBlock1D = R"(
+[[block]]
+material = "gas"
+lower = [0.0]
+count = [10]
+spacing = 0.1
+density = 1.0
+specific_internal_energy = 2.5
+)";
+
+const std::string kValid1D = kCase1D + kNumerics + kGas + kBlock1D;
+
+// A two-block 1D deck for the overrides.
+const std::string kTwoBlocks = kCase1D + kNumerics + kGas + kBlock1D + R"(
+[[block]]
+material = "gas"
+lower = [1.0]
+count = [10]
+spacing = 0.1
+density = 0.125
+specific_internal_energy = 2.0
+)";
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// The shipped decks
+
+TEST_CASE("deck: cases/sod.toml loads with its values in SI", "[deck]") {
+  const Deck d = load_deck(kSodDeck);
+  CHECK(d.dimension == 1);
+  REQUIRE(d.blocks.size() == 2);
+  REQUIRE(d.materials.size() == 1);
+  CHECK(d.end_time == Approx(0.23));
+  CHECK(d.courant == Approx(0.3));
+  CHECK(d.output_interval == Approx(0.023));
+  REQUIRE(std::holds_alternative<sph::physics::IdealGas>(d.materials[0].eos));
+  CHECK(std::get<sph::physics::IdealGas>(d.materials[0].eos).gamma == Approx(1.4));
+  CHECK(d.materials[0].name == "gas");
+  for (const auto& b : d.blocks) {
+    CHECK(b.spacing == Approx(0.0025));
+    CHECK(b.smoothing_length == Approx(0.005));
+    CHECK(b.material == 0);
+    REQUIRE(b.lower.size() == 1);
+    REQUIRE(b.count.size() == 1);
+    CHECK(b.count[0] == 360);
+    REQUIRE(b.velocity.size() == 1);
+    CHECK(b.velocity[0] == 0.0);
+  }
+  CHECK(d.blocks[0].lower[0] == Approx(-0.4));
+  CHECK(d.blocks[0].density == Approx(1.0));
+  CHECK(d.blocks[0].specific_internal_energy == Approx(2.5));
+  CHECK(d.blocks[1].lower[0] == Approx(0.5));
+  CHECK(d.blocks[1].density == Approx(0.125));
+  CHECK(d.blocks[1].specific_internal_energy == Approx(2.0));
+  CHECK(d.formulation == "paper");  // the default
+}
+
+TEST_CASE("deck: cases/cu_al_impact.toml loads with its unit strings converted to SI", "[deck]") {
+  const Deck d = load_deck(kImpactDeck);
+  CHECK(d.dimension == 2);
+  CHECK(d.end_time == Approx(6.4e-6));
+  CHECK(d.output_interval == Approx(0.4e-6));
+  CHECK(d.formulation == "volume");
+  REQUIRE(d.materials.size() == 2);
+  REQUIRE(d.blocks.size() == 2);
+
+  const auto& disk = d.blocks[0];
+  CHECK(disk.spacing == Approx(0.115e-3));
+  CHECK(disk.smoothing_length == Approx(0.23e-3));
+  REQUIRE(disk.velocity.size() == 2);
+  CHECK(disk.velocity[0] == Approx(0.0).margin(1e-12));
+  CHECK(disk.velocity[1] == Approx(-5550.0));
+  REQUIRE(disk.lower.size() == 2);
+  CHECK(disk.lower[0] == Approx(-5.52e-3));
+  CHECK(disk.count == std::vector<long>{96, 30});
+  CHECK(d.materials[disk.material].name == "copper");
+  CHECK(disk.density == Approx(8930.0));  // from the library's reference density
+
+  REQUIRE(std::holds_alternative<sph::physics::MieGruneisen>(d.materials[0].eos));
+  const auto& cu = std::get<sph::physics::MieGruneisen>(d.materials[0].eos);
+  CHECK(d.materials[0].name == "copper");
+  CHECK(cu.rho0 == Approx(8930.0));
+  CHECK(cu.k1 == Approx(1407e8));
+  CHECK(cu.k2 == Approx(2871e8));
+  CHECK(cu.k3 == Approx(2335e8));
+  CHECK(cu.gamma0 == Approx(2.04));
+  CHECK(cu.form == sph::physics::MieGruneisen::Form::consistent);
+  CHECK(d.materials[0].reference_density == Approx(8930.0));
+
+  const auto& plate = d.blocks[1];
+  CHECK(d.materials[plate.material].name == "aluminium");
+  CHECK(plate.spacing == Approx(0.115e-3));
+  CHECK(plate.density == Approx(2710.0));
+  CHECK(plate.count == std::vector<long>{558, 24});
+}
+
+// ---------------------------------------------------------------------------
+// Units
+
+TEST_CASE("deck: parse_with_unit converts named units to SI", "[deck]") {
+  using sph::driver::parse_with_unit;
+  CHECK(parse_with_unit("5.55 km/s", Quantity::velocity) == Approx(5550.0));
+  CHECK(parse_with_unit("2.87 mm", Quantity::length) == Approx(2.87e-3));
+  CHECK(parse_with_unit("8.93 g/cm3", Quantity::density) == Approx(8930.0));
+  CHECK(parse_with_unit("100 kbar", Quantity::pressure) == Approx(1e10));
+  CHECK(parse_with_unit("6.4 us", Quantity::time) == Approx(6.4e-6));
+  CHECK(parse_with_unit("6.4us", Quantity::time) == Approx(6.4e-6));
+  CHECK(parse_with_unit("2 MJ/kg", Quantity::specific_energy) == Approx(2e6));
+  CHECK(parse_with_unit("0.25", Quantity::length) == Approx(0.25));  // bare number: SI
+  CHECK_THROWS_WITH(parse_with_unit("1 km/s", Quantity::length),
+                    Catch::Contains("km/s") && Catch::Contains("accepted") && Catch::Contains("mm"));
+  CHECK_THROWS_AS(parse_with_unit("fast", Quantity::dimensionless), std::invalid_argument);
+  CHECK_THROWS_AS(parse_with_unit("0.3 m", Quantity::dimensionless), std::invalid_argument);
+}
+
+TEST_CASE("deck: dimensional deck values may carry named units", "[deck]") {
+  TempDir tmp;
+  const std::string text = R"(
+[case]
+dimension = 2
+
+[numerics]
+end_time = "6.4 us"
+
+[[material]]
+name = "metal"
+eos = "mie_gruneisen"
+k1 = "100 kbar"
+k2 = 0
+k3 = 0
+gruneisen = 2.0
+reference_density = "8.93 g/cm3"
+
+[[block]]
+material = "metal"
+lower = ["2.87 mm", 0.5]
+count = [2, 3]
+spacing = "2.87 mm"
+velocity = [0, "5.55 km/s"]
+specific_internal_energy = "1 kJ/kg"
+)";
+  const Deck d = load_deck(tmp.write("units.toml", text));
+  CHECK(d.end_time == Approx(6.4e-6));
+  REQUIRE(d.materials.size() == 1);
+  const auto& mg = std::get<sph::physics::MieGruneisen>(d.materials[0].eos);
+  CHECK(mg.k1 == Approx(1e10));
+  CHECK(mg.rho0 == Approx(8930.0));
+  REQUIRE(d.blocks.size() == 1);
+  const auto& b = d.blocks[0];
+  CHECK(b.spacing == Approx(2.87e-3));
+  CHECK(b.smoothing_length == Approx(2 * 2.87e-3));  // default 2 * spacing
+  REQUIRE(b.lower.size() == 2);
+  CHECK(b.lower[0] == Approx(2.87e-3));
+  CHECK(b.lower[1] == Approx(0.5));  // a bare number is SI
+  REQUIRE(b.velocity.size() == 2);
+  CHECK(b.velocity[0] == 0.0);
+  CHECK(b.velocity[1] == Approx(5550.0));
+  CHECK(b.density == Approx(8930.0));
+  CHECK(b.specific_internal_energy == Approx(1e3));
+}
+
+TEST_CASE("deck: a length given in km/s is rejected, naming the key and the accepted units", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "spacing = 0.1";
+  text.replace(text.find(from), from.size(), "spacing = \"0.1 km/s\"");
+  const fs::path file = tmp.write("bad_unit.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "spacing ="))));
+  CHECK_THAT(msg, Catch::Contains("block.0.spacing"));
+  CHECK_THAT(msg, Catch::Contains("km/s"));
+  CHECK_THAT(msg, Catch::Contains("accepted"));
+  for (const char* unit : {"m", "cm", "mm", "um"}) CHECK_THAT(msg, Catch::Contains(unit));
+}
+
+// ---------------------------------------------------------------------------
+// Rejections: file, dotted key and, for keys in the file, "file:LINE:"
+
+TEST_CASE("deck: the minimal test deck is valid", "[deck]") {
+  // The rejection tests below vary this deck; it must load as it stands.
+  TempDir tmp;
+  const Deck d = load_deck(tmp.write("valid.toml", kValid1D));
+  CHECK(d.dimension == 1);
+  CHECK(d.end_time == Approx(0.1));
+  REQUIRE(d.blocks.size() == 1);
+  CHECK(d.blocks[0].spacing == Approx(0.1));
+  CHECK(d.output_interval == Approx(0.1 / 20));  // default end_time / 20
+  CHECK(d.output_directory == fs::path("out") / "valid");
+}
+
+TEST_CASE("deck: an unknown top-level section is rejected", "[deck]") {
+  TempDir tmp;
+  const std::string text = kValid1D + "\n[numeric]\ncourant = 0.3\n";
+  const fs::path file = tmp.write("section.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "[numeric]"))));
+  CHECK_THAT(msg, Catch::Contains("numeric"));
+  CHECK_THAT(msg, Catch::Contains("unknown section"));
+}
+
+TEST_CASE("deck: an unknown key in [numerics] is rejected", "[deck]") {
+  TempDir tmp;
+  const std::string text = kCase1D + kNumerics + "courrant = 0.3\n" + kGas + kBlock1D;
+  const fs::path file = tmp.write("key.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "courrant"))));
+  CHECK_THAT(msg, Catch::Contains("numerics.courrant"));
+  CHECK_THAT(msg, Catch::Contains("unknown key"));
+  CHECK_THAT(msg, Catch::Contains("end_time"));  // lists the known keys
+}
+
+TEST_CASE("deck: a key another eos takes is rejected for this eos", "[deck]") {
+  TempDir tmp;
+  const std::string text = kCase1D + kNumerics + R"(
+[[material]]
+name = "cu"
+eos = "mie_gruneisen"
+library = "copper"
+gamma = 1.4
+)" + R"(
+[[block]]
+material = "cu"
+lower = [0.0]
+count = [10]
+spacing = 0.1
+)";
+  const fs::path file = tmp.write("eos_key.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "gamma = 1.4"))));
+  CHECK_THAT(msg, Catch::Contains("material.0.gamma"));
+  CHECK_THAT(msg, Catch::Contains("unknown key"));
+  CHECK_THAT(msg, Catch::Contains("mie_gruneisen"));
+}
+
+TEST_CASE("deck: values of the wrong type are rejected", "[deck]") {
+  TempDir tmp;
+  SECTION("a string that is not a number for courant") {
+    std::string text = kValid1D;
+    const std::string from = "courant = 0.3";
+    text.replace(text.find(from), from.size(), "courant = \"fast\"");
+    const fs::path file = tmp.write("type_courant.toml", text);
+    const std::string msg = load_error(file);
+    CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "courant ="))));
+    CHECK_THAT(msg, Catch::Contains("numerics.courant"));
+    CHECK_THAT(msg, Catch::Contains("fast"));
+  }
+  SECTION("a boolean for courant") {
+    std::string text = kValid1D;
+    const std::string from = "courant = 0.3";
+    text.replace(text.find(from), from.size(), "courant = true");
+    const fs::path file = tmp.write("type_bool.toml", text);
+    const std::string msg = load_error(file);
+    CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "courant ="))));
+    CHECK_THAT(msg, Catch::Contains("numerics.courant"));
+    CHECK_THAT(msg, Catch::Contains("must be a number"));
+  }
+  SECTION("a float in an integer array") {
+    std::string text = kValid1D;
+    const std::string from = "count = [10]";
+    text.replace(text.find(from), from.size(), "count = [1.5]");
+    const fs::path file = tmp.write("type_count.toml", text);
+    const std::string msg = load_error(file);
+    CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "count ="))));
+    CHECK_THAT(msg, Catch::Contains("block.0.count"));
+    CHECK_THAT(msg, Catch::Contains("integer"));
+  }
+}
+
+TEST_CASE("deck: a negative density is rejected", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "density = 1.0";
+  text.replace(text.find(from), from.size(), "density = -1.0");
+  const fs::path file = tmp.write("density.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "density = -1.0"))));
+  CHECK_THAT(msg, Catch::Contains("block.0.density"));
+  CHECK_THAT(msg, Catch::Contains("> 0"));
+  CHECK_THAT(msg, Catch::Contains("-1"));
+}
+
+TEST_CASE("deck: a zero spacing is rejected", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "spacing = 0.1";
+  text.replace(text.find(from), from.size(), "spacing = 0.0");
+  const fs::path file = tmp.write("spacing.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "spacing ="))));
+  CHECK_THAT(msg, Catch::Contains("block.0.spacing"));
+  CHECK_THAT(msg, Catch::Contains("> 0"));
+}
+
+TEST_CASE("deck: a block naming an unknown material is rejected", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "material = \"gas\"";
+  text.replace(text.find(from), from.size(), "material = \"steam\"");
+  const fs::path file = tmp.write("material.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "material = \"steam\""))));
+  CHECK_THAT(msg, Catch::Contains("block.0.material"));
+  CHECK_THAT(msg, Catch::Contains("steam"));
+  CHECK_THAT(msg, Catch::Contains("gas"));  // lists the known materials
+}
+
+TEST_CASE("deck: an unknown Mie-Gruneisen library material is rejected", "[deck]") {
+  TempDir tmp;
+  const std::string text = kCase1D + kNumerics + kGas + R"(
+[[material]]
+name = "metal"
+eos = "mie_gruneisen"
+library = "unobtainium"
+)" + kBlock1D;
+  const fs::path file = tmp.write("library.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "unobtainium"))));
+  CHECK_THAT(msg, Catch::Contains("material.1.library"));
+  CHECK_THAT(msg, Catch::Contains("unobtainium"));
+  CHECK_THAT(msg, Catch::Contains("copper"));
+}
+
+TEST_CASE("deck: a vector with the wrong number of components is rejected", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string dim = "dimension = 1", count = "count = [10]";
+  text.replace(text.find(dim), dim.size(), "dimension = 2");
+  text.replace(text.find(count), count.size(), "count = [10, 10]");
+  // lower = [0.0] stays: one value in 2D
+  const fs::path file = tmp.write("components.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "lower ="))));
+  CHECK_THAT(msg, Catch::Contains("block.0.lower"));
+  CHECK_THAT(msg, Catch::Contains("2 values"));
+  CHECK_THAT(msg, Catch::Contains("got 1"));
+}
+
+TEST_CASE("deck: a missing required key is reported as required", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "end_time = 0.1";
+  text.erase(text.find(from), from.size());
+  const fs::path file = tmp.write("required.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::StartsWith(file.string() + ": numerics.end_time"));  // no line: not in the file
+  CHECK_THAT(msg, Catch::Contains("required"));
+}
+
+TEST_CASE("deck: a duplicate material name is rejected", "[deck]") {
+  TempDir tmp;
+  const std::string text = kCase1D + kNumerics + kGas + R"(
+[[material]]
+name = "gas"   # again
+eos = "ideal_gas"
+gamma = 1.67
+)" + kBlock1D;
+  const fs::path file = tmp.write("duplicate.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(at_line(file, line_of(text, "# again"))));
+  CHECK_THAT(msg, Catch::Contains("material.1.name"));
+  CHECK_THAT(msg, Catch::Contains("gas"));
+  CHECK_THAT(msg, Catch::Contains("unique"));
+}
+
+TEST_CASE("deck: invalid TOML syntax names the file and the line", "[deck]") {
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "courant = 0.3";
+  text.replace(text.find(from), from.size(), "courant = = 0.3");
+  const fs::path file = tmp.write("syntax.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::StartsWith(at_line(file, line_of(text, "courant = ="))));
+  CHECK_THAT(msg, Catch::Contains("TOML"));
+}
+
+TEST_CASE("deck: a missing file is a DeckError naming the file", "[deck]") {
+  TempDir tmp;
+  const fs::path file = tmp.path() / "no_such_deck.toml";
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::Contains(file.string()));
+}
+
+TEST_CASE("deck: a missing file is not reported as invalid TOML at line 0", "[deck]") {
+  // toml::parse_file throws a parse_error for a file it cannot open; load_deck
+  // must say that it cannot read the file instead.
+  TempDir tmp;
+  const fs::path file = tmp.path() / "no_such_deck.toml";
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, !Catch::Contains("not valid TOML"));
+  CHECK_THAT(msg, !Catch::Contains(file.string() + ":0:"));
+  CHECK_THAT(msg, Catch::Contains("cannot read"));
+}
+
+TEST_CASE("deck: --set array indices must be whole numbers, dimension must not wrap", "[deck]") {
+  const fs::path sod = SPH_SOURCE_DIR "/cases/sod.toml";
+  CHECK_THROWS_WITH(load_deck(sod, {"block.1x.density=7"}), Catch::Contains("must be an index"));
+  CHECK_THROWS_WITH(load_deck(sod, {"block.-1.density=7"}), Catch::Contains("must be an index"));
+  CHECK_THROWS_WITH(load_deck(sod, {"case.dimension=4294967297"}), Catch::Contains("case.dimension"));
+}
+
+// ---------------------------------------------------------------------------
+// --set overrides
+
+TEST_CASE("deck: --set overrides replace deck values", "[deck]") {
+  TempDir tmp;
+  const fs::path file = tmp.write("two_blocks.toml", kTwoBlocks);
+  const Deck plain = load_deck(file);
+  REQUIRE(plain.blocks.size() == 2);
+  REQUIRE(plain.end_time == Approx(0.1));
+
+  SECTION("a number") {
+    const Deck d = load_deck(file, {"numerics.end_time=1e-3"});
+    CHECK(d.end_time == Approx(1e-3));
+    CHECK(d.courant == Approx(plain.courant));
+  }
+  SECTION("one entry of an array of tables") {
+    const Deck d = load_deck(file, {"block.1.density=0.5"});
+    REQUIRE(d.blocks.size() == 2);
+    CHECK(d.blocks[1].density == Approx(0.5));
+    CHECK(d.blocks[0].density == Approx(1.0));  // untouched
+    CHECK(d.blocks[1].specific_internal_energy == Approx(2.0));
+  }
+  SECTION("a value with a unit, unquoted") {
+    const Deck d = load_deck(file, {"numerics.end_time=6.4us"});
+    CHECK(d.end_time == Approx(6.4e-6));
+  }
+  SECTION("a bare string") {
+    const Deck d = load_deck(file, {"output.directory=out/x"});
+    CHECK(d.output_directory == fs::path("out/x"));
+  }
+  SECTION("several, in order, the last winning") {
+    const Deck d = load_deck(file, {"numerics.end_time=1", "numerics.courant=0.2", "numerics.end_time=2"});
+    CHECK(d.end_time == Approx(2.0));
+    CHECK(d.courant == Approx(0.2));
+  }
+  SECTION("a key the file does not have") {
+    const Deck d = load_deck(file, {"viscosity.alpha=2"});
+    CHECK(d.viscosity.alpha == Approx(2.0));
+  }
+}
+
+TEST_CASE("deck: the shipped decks accept --set overrides", "[deck]") {
+  const Deck d = load_deck(kSodDeck, {"numerics.end_time=1e-3", "block.1.density=0.5"});
+  CHECK(d.end_time == Approx(1e-3));
+  REQUIRE(d.blocks.size() == 2);
+  CHECK(d.blocks[0].density == Approx(1.0));
+  CHECK(d.blocks[1].density == Approx(0.5));
+}
+
+TEST_CASE("deck: bad --set overrides are rejected", "[deck]") {
+  TempDir tmp;
+  const fs::path file = tmp.write("two_blocks.toml", kTwoBlocks);
+  SECTION("a value that fails validation names the override") {
+    const std::string msg = load_error(file, {"numerics.courant=-1"});
+    CHECK_THAT(msg, Catch::Contains(file.string()));
+    CHECK_THAT(msg, Catch::Contains("--set numerics.courant"));
+    CHECK_THAT(msg, Catch::Contains("-1"));
+  }
+  SECTION("an index past the end of an array") {
+    const std::string msg = load_error(file, {"block.7.density=1"});
+    CHECK_THAT(msg, Catch::Contains(file.string()));
+    CHECK_THAT(msg, Catch::Contains("block.7.density"));
+    CHECK_THAT(msg, Catch::Contains("past the end"));
+  }
+  SECTION("an index that is not a number") {
+    const std::string msg = load_error(file, {"block.x.density=1"});
+    CHECK_THAT(msg, Catch::Contains("block.x.density"));
+  }
+  SECTION("no '='") {
+    const std::string msg = load_error(file, {"numerics.end_time"});
+    CHECK_THAT(msg, Catch::Contains(file.string()));
+    CHECK_THAT(msg, Catch::Contains("numerics.end_time"));
+    CHECK_THAT(msg, Catch::Contains("section.key=value"));
+  }
+  SECTION("nothing before '='") {
+    const std::string msg = load_error(file, {"=1"});
+    CHECK_THAT(msg, Catch::Contains("section.key=value"));
+  }
+  SECTION("an unknown key") {
+    const std::string msg = load_error(file, {"numerics.courrant=0.3"});
+    CHECK_THAT(msg, Catch::Contains("numerics.courrant"));
+    CHECK_THAT(msg, Catch::Contains("unknown key"));
+  }
+}
+
+// ---------------------------------------------------------------------------
+// The key listing
+
+TEST_CASE("deck: describe_deck_keys lists every declared key with its SI unit", "[deck]") {
+  const std::string text = sph::driver::describe_deck_keys();
+  const auto& keys = sph::driver::deck_keys();
+  REQUIRE(!keys.empty());
+
+  // Parse the listing: "[section]" / "[[section]]" headers, then "  key [unit] = default".
+  std::map<std::string, std::map<std::string, std::string>> listed;  // section -> key -> rest of line
+  std::istringstream in(text);
+  std::string line, section;
+  while (std::getline(in, line)) {
+    if (line.rfind("[[", 0) == 0) {
+      section = line.substr(2, line.find("]]") - 2);
+    } else if (line.rfind("[", 0) == 0) {
+      section = line.substr(1, line.find(']') - 1);
+    } else if (line.size() > 2 && line.rfind("  ", 0) == 0 && line[2] != ' ') {
+      const std::string entry = line.substr(2);
+      const auto space = entry.find(' ');
+      listed[section][entry.substr(0, space)] = space == std::string::npos ? "" : entry.substr(space);
+    }
+  }
+
+  std::size_t declared = 0;
+  for (const auto& k : keys) {
+    ++declared;
+    INFO("key " << k.section << "." << k.key);
+    REQUIRE(listed[k.section].count(k.key) == 1);
+    const std::string& rest = listed[k.section][k.key];
+    if (k.quantity != Quantity::dimensionless)
+      CHECK_THAT(rest, Catch::StartsWith(std::string(" [") + sph::driver::si_unit(k.quantity) + "]"));
+    else
+      CHECK_THAT(rest, !Catch::StartsWith(" ["));
+    if (*k.default_text) CHECK_THAT(rest, Catch::Contains(std::string("= ") + k.default_text));
+    CHECK_THAT(text, Catch::Contains(k.description));
+  }
+  std::size_t total = 0;
+  for (const auto& [s, entries] : listed) total += entries.size();
+  CHECK(total == declared);  // nothing listed that is not declared
+
+  CHECK(listed["block"]["spacing"] == " [m]");
+  CHECK_THAT(listed["numerics"]["end_time"], Catch::StartsWith(" [s]"));
+  CHECK_THAT(text, Catch::Contains("[[block]]"));
+  CHECK_THAT(text, Catch::Contains("[[material]]"));
+  CHECK_THAT(text, Catch::Contains("[numerics]"));
+}
