@@ -34,3 +34,11 @@ if(BUILD_TESTING)
   target_compile_definitions(test_sod PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_sod WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
+
+# Opt-in validation reports (not part of ctest): cmake --build build --target validation
+add_custom_target(validation
+  COMMAND sod_validation ${PROJECT_SOURCE_DIR}/cases/sod.toml --out ${PROJECT_SOURCE_DIR}/reports/sod --threads 2
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS sod_validation
+  COMMENT "Sod shock tube report in reports/sod"
+  USES_TERMINAL)
