@@ -32,6 +32,23 @@
 
 namespace sph::physics {
 
+/// Kernel symmetrisation for unequal h (shared/reference §8); both make
+/// grad_i W_ij = -grad_j W_ji, hence exact momentum conservation.
+/// (i) W_ij = W(r, (h_i + h_j)/2)  (Benz; used with constant h too)
+struct MeanSmoothingLength {
+  template <class Kernel>
+  static double grad_factor(double r, double hi, double hj) {
+    return Kernel::dW_dr_over_r(r, 0.5 * (hi + hj));
+  }
+};
+/// (ii) W_ij = [W(r, h_i) + W(r, h_j)]/2  (Hernquist & Katz 1989)
+struct MeanKernel {
+  template <class Kernel>
+  static double grad_factor(double r, double hi, double hj) {
+    return 0.5 * (Kernel::dW_dr_over_r(r, hi) + Kernel::dW_dr_over_r(r, hj));
+  }
+};
+
 struct PaperForm {
   static double own(double p, double rho) { return p / (rho * rho); }
   static double partner(double /*rho*/) { return 1.0; }
@@ -42,7 +59,7 @@ struct VolumeForm {
   static double partner(double rho) { return 1.0 / rho; }
 };
 
-template <int Dim, class Kernel, class Viscosity, class Form = PaperForm>
+template <int Dim, class Kernel, class Viscosity, class Form = PaperForm, class Symmetrisation = MeanSmoothingLength>
 class PairRates {
  public:
   using Vec = typename Particles<Dim>::Vec;
@@ -60,8 +77,8 @@ class PairRates {
   std::vector<Slot> slots_;
 };
 
-template <int Dim, class Kernel, class Viscosity, class Form>
-void PairRates<Dim, Kernel, Viscosity, Form>::compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
+template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
+void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                                                 const Viscosity& viscosity) {
   const std::size_t n = p.size();
   slots_.resize(pairs.pairs());
@@ -86,8 +103,9 @@ void PairRates<Dim, Kernel, Viscosity, Form>::compute(Particles<Dim>& p, const n
         const Vec v_ij = vi - p.v[j];
         const double r2 = x_ij.squaredNorm();
         const double r = std::sqrt(r2);
-        const double h_ij = 0.5 * (hi + p.h[j]);
-        const Vec grad_W = Kernel::dW_dr_over_r(r, h_ij) * x_ij;  // grad_i W_ij
+        const double hj = p.h[j];
+        const double h_ij = 0.5 * (hi + hj);
+        const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj) * x_ij;  // grad_i W_ij
         const double rho_j = p.rho[j], mj = p.m[j];
         const double pressure_i = own_i * Form::partner(rho_j);  // P_i/rho_i^2 in (4), (5)
         const double pressure_j = Form::own(p.pressure[j], rho_j) * partner_i;

@@ -1,8 +1,20 @@
 #pragma once
-// Smoothing-length rules: each fills p.dh_dt after the pair rates are known.
-// Pair terms use h_ij = (h_i + h_j)/2, so any rule keeps momentum exact.
+// Smoothing-length rules (the paper's §1.1 compares constant h with the
+// algorithms of Benz [21] and of Steinmetz & Müller [24]). Each rule acts at
+// two points of a cycle: rates() after the pair rates (for a rule that
+// integrates dh/dt with the other fields) and after_step() once the cycle is
+// done (for a rule that resets h directly). Pair terms stay antisymmetric in i
+// and j for any h (physics/equations.hpp, KernelSymmetrisation), so every rule
+// conserves momentum exactly. No rule adds grad-h terms, so energy
+// conservation with variable h is to the time-integration error plus the
+// O(dh) inconsistency of the symmetrised kernel (shared/reference §8).
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <variant>
+#include <vector>
 
+#include "neighbour/pair_list.hpp"
 #include "physics/particles.hpp"
 
 namespace sph::physics {
@@ -11,8 +23,84 @@ namespace sph::physics {
 struct ConstantSmoothingLength {
   template <int Dim>
   void rates(Particles<Dim>& p) const {
-    for (std::size_t i = 0; i < p.size(); ++i) p.dh_dt[i] = 0.0;
+    std::fill(p.dh_dt.begin(), p.dh_dt.end(), 0.0);
+  }
+  template <int Dim>
+  void after_step(Particles<Dim>&, const neighbour::HalfPairList&, double) const {}
+};
+
+/// Benz (1990, review in Buchler ed., "The numerical modelling of nonlinear
+/// stellar pulsations", p. 269), as summarised in shared/reference §8:
+///   dh/dt = (h/d) div v,
+/// with div v_i from the continuity equation (3): div v_i = -(1/rho_i) drho_i/dt.
+/// So d/dt (h rho^(1/d)) = 0: h follows the density as h ~ rho^(-1/d), and h is
+/// integrated by the same leapfrog as rho.
+struct BenzSmoothingLength {
+  template <int Dim>
+  void rates(Particles<Dim>& p) const {
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) p.dh_dt[i] = -p.h[i] * p.drho_dt[i] / (Dim * p.rho[i]);
+  }
+  template <int Dim>
+  void after_step(Particles<Dim>&, const neighbour::HalfPairList&, double) const {}
+};
+
+/// Neighbour-number control, as Steinmetz & Müller (1993, A&A 268, 391) use
+/// it: each particle's h adapts so that its number of neighbours N_i (particles
+/// within its own support 2 h_i) stays near a target N_s. The paper itself
+/// could not be consulted (shared/reference §8 flags its exact form as
+/// unverified); the update implemented is the Hernquist & Katz (1989) one that
+/// the notes give for this family:
+///   h_i <- h_i * 1/2 [1 + (N_s / N_i)^(1/d)],
+/// applied once per cycle, with the factor limited to [1/2, 2] (N_i = 0 would
+/// make it infinite). Pair terms use the kernel average
+/// W_ij = [W(r, h_i) + W(r, h_j)]/2 by default (Hernquist & Katz), chosen in
+/// the deck (numerics.kernel_symmetrisation).
+struct SteinmetzMullerSmoothingLength {
+  double target_neighbours = 0.0;  ///< N_s; 0 = the median count of the initial state
+  std::vector<int> count;          ///< scratch: N_i
+
+  template <int Dim>
+  void rates(Particles<Dim>& p) const {
+    std::fill(p.dh_dt.begin(), p.dh_dt.end(), 0.0);
+  }
+
+  /// N_i: neighbours j != i with |x_ij| < 2 h_i, from the half pair list.
+  template <int Dim>
+  const std::vector<int>& neighbour_counts(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
+                                           double support) {
+    const std::size_t n = p.size();
+    count.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t s = pairs.row_begin[i]; s < pairs.row_begin[i + 1]; ++s) {
+        const std::size_t j = pairs.partner[s];
+        const double r2 = (p.x[i] - p.x[j]).squaredNorm();
+        const double ri = support * p.h[i], rj = support * p.h[j];
+        if (r2 < ri * ri) ++count[i];
+        if (r2 < rj * rj) ++count[j];
+      }
+    return count;
+  }
+
+  template <int Dim>
+  void after_step(Particles<Dim>& p, const neighbour::HalfPairList& pairs, double support) {
+    neighbour_counts(p, pairs, support);
+    if (target_neighbours <= 0.0) {  // first call: the initial state sets N_s
+      std::vector<int> sorted = count;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      target_neighbours = sorted.empty() ? 1.0 : std::max(1, sorted[sorted.size() / 2]);
+      return;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double ratio = count[i] > 0 ? target_neighbours / count[i] : 1e30;
+      const double factor = 0.5 * (1.0 + std::pow(ratio, 1.0 / Dim));
+      p.h[i] *= std::clamp(factor, 0.5, 2.0);
+    }
   }
 };
+
+using SmoothingLengthRule =
+    std::variant<ConstantSmoothingLength, BenzSmoothingLength, SteinmetzMullerSmoothingLength>;
 
 }  // namespace sph::physics

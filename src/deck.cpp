@@ -21,7 +21,9 @@ const std::vector<KeySpec> kKeys = {
     {"case", "title", K::string, Q::dimensionless, "''", "free-text title of the case"},
     {"case", "dimension", K::integer, Q::dimensionless, "2", "spatial dimension: 1, 2 (planar, per unit depth) or 3"},
     {"numerics", "kernel", K::string, Q::dimensionless, "'cubic_spline'", "kernel: cubic_spline (Monaghan & Lattanzio 1985)"},
-    {"numerics", "smoothing_length_rule", K::string, Q::dimensionless, "'constant'", "smoothing-length rule: constant"},
+    {"numerics", "smoothing_length_rule", K::string, Q::dimensionless, "'constant'", "smoothing-length rule: constant, benz (dh/dt = (h/d) div v) or steinmetz_muller (neighbour-number control)"},
+    {"numerics", "kernel_symmetrisation", K::string, Q::dimensionless, "", "pair kernel for unequal h: mean_h, W(r, (h_i+h_j)/2), or mean_kernel, (W(r,h_i)+W(r,h_j))/2 (default mean_kernel for steinmetz_muller, else mean_h)"},
+    {"numerics", "target_neighbours", K::number, Q::dimensionless, "0", "steinmetz_muller: target neighbour count N_s (0: the median count of the initial state)"},
     {"numerics", "formulation", K::string, Q::dimensionless, "'paper'", "pressure terms: paper (eqs. 4-5 as printed, P_i/rho_i^2 + P_j/rho_j^2) or volume ((P_i + P_j)/(rho_i rho_j), consistent with eq. 3 at material interfaces)"},
     {"numerics", "courant", K::number, Q::dimensionless, "0.3", "C in the time step dt = C h/(c + v_max)"},
     {"numerics", "end_time", K::number, Q::time, "", "simulated time at which the run ends (required)"},
@@ -376,8 +378,16 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
   deck.kernel = n.string("kernel");
   n.require(deck.kernel == "cubic_spline", "kernel", "cubic_spline", "'" + deck.kernel + "'");
   deck.smoothing_length_rule = n.string("smoothing_length_rule");
-  n.require(deck.smoothing_length_rule == "constant", "smoothing_length_rule", "constant",
-            "'" + deck.smoothing_length_rule + "'");
+  const std::string& rule = deck.smoothing_length_rule;
+  n.require(rule == "constant" || rule == "benz" || rule == "steinmetz_muller", "smoothing_length_rule",
+            "constant, benz or steinmetz_muller", "'" + rule + "'");
+  deck.kernel_symmetrisation = n.has("kernel_symmetrisation") ? n.string("kernel_symmetrisation")
+                               : rule == "steinmetz_muller" ? "mean_kernel"
+                                                            : "mean_h";
+  n.require(deck.kernel_symmetrisation == "mean_h" || deck.kernel_symmetrisation == "mean_kernel",
+            "kernel_symmetrisation", "mean_h or mean_kernel", "'" + deck.kernel_symmetrisation + "'");
+  deck.target_neighbours = n.number("target_neighbours");
+  n.require(deck.target_neighbours >= 0.0, "target_neighbours", ">= 0", deck.target_neighbours);
   deck.formulation = n.string("formulation");
   n.require(deck.formulation == "paper" || deck.formulation == "volume", "formulation", "paper or volume",
             "'" + deck.formulation + "'");

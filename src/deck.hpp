@@ -44,6 +44,8 @@ struct Deck {
   int dimension = 2;
   std::string kernel = "cubic_spline";
   std::string smoothing_length_rule = "constant";
+  std::string kernel_symmetrisation = "mean_h";  ///< "mean_h" or "mean_kernel"
+  double target_neighbours = 0.0;   ///< Steinmetz–Müller N_s (0: from the initial state)
   std::string formulation = "paper";  ///< pressure terms: "paper" or "volume" (physics/equations.hpp)
   double courant = 0.3;
   double end_time = 0.0;

@@ -17,15 +17,21 @@ RunReport run_deck(const Deck& deck, const RunOptions& options);
 
 /// Build the Simulation<Dim, kernel, form> the deck names and hand it to
 /// f(sim); returns f's result. The one place deck strings become types.
+template <int Dim, class Form, class F>
+decltype(auto) with_simulation_form(const Deck& deck, F&& f) {
+  if (deck.kernel_symmetrisation == "mean_kernel") {
+    Simulation<Dim, physics::CubicSpline<Dim>, Form, physics::MeanKernel> sim(deck);
+    return f(sim);
+  }
+  Simulation<Dim, physics::CubicSpline<Dim>, Form, physics::MeanSmoothingLength> sim(deck);
+  return f(sim);
+}
+
 template <int Dim, class F>
 decltype(auto) with_simulation(const Deck& deck, F&& f) {
   // deck.kernel was validated to be "cubic_spline", the only kernel so far.
-  if (deck.formulation == "volume") {
-    Simulation<Dim, physics::CubicSpline<Dim>, physics::VolumeForm> sim(deck);
-    return f(sim);
-  }
-  Simulation<Dim, physics::CubicSpline<Dim>, physics::PaperForm> sim(deck);
-  return f(sim);
+  if (deck.formulation == "volume") return with_simulation_form<Dim, physics::VolumeForm>(deck, f);
+  return with_simulation_form<Dim, physics::PaperForm>(deck, f);
 }
 
 }  // namespace sph::driver

@@ -33,42 +33,48 @@ output::JsonObject totals_json(const physics::Totals<Dim>& t) {
 
 }  // namespace
 
-template <int Dim, class Kernel, class Form>
-Simulation<Dim, Kernel, Form>::Simulation(const Deck& deck)
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+Simulation<Dim, Kernel, Form, Symmetrisation>::Simulation(const Deck& deck)
     : deck_(deck), p_(particles_from_deck<Dim>(deck)) {
   for (const MaterialSpec& m : deck_.materials) eos_.push_back(m.eos);
+  if (deck_.smoothing_length_rule == "benz") smoothing_rule_ = physics::BenzSmoothingLength{};
+  if (deck_.smoothing_length_rule == "steinmetz_muller")
+    smoothing_rule_ = physics::SteinmetzMullerSmoothingLength{deck_.target_neighbours, {}};
   neighbours_.set_skin(deck_.neighbour_skin * interaction_radius());
   evaluate();
+  // A rule that measures the initial state (Steinmetz–Müller's N_s) does so here.
+  std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), Kernel::support); }, smoothing_rule_);
   check_state();
 }
 
-template <int Dim, class Kernel, class Form>
-double Simulation<Dim, Kernel, Form>::interaction_radius() const {
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+double Simulation<Dim, Kernel, Form, Symmetrisation>::interaction_radius() const {
   double h_max = 0.0;
   for (double h : p_.h) h_max = std::max(h_max, h);
   return Kernel::support * h_max;
 }
 
-template <int Dim, class Kernel, class Form>
-void Simulation<Dim, Kernel, Form>::evaluate() {
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   const double t0 = omp_get_wtime();
   physics::update_eos(p_, eos_);
   const double t1 = omp_get_wtime();
   neighbours_.update(p_.x[0].data(), p_.size(), interaction_radius());
   const double t2 = omp_get_wtime();
   pair_rates_.compute(p_, neighbours_.pairs(), deck_.viscosity);
-  smoothing_rule_.rates(p_);
+  std::visit([&](const auto& rule) { rule.rates(p_); }, smoothing_rule_);
   const double t3 = omp_get_wtime();
   shares_.integrate += t1 - t0;
   shares_.neighbour += t2 - t1;
   shares_.pair += t3 - t2;
 }
 
-template <int Dim, class Kernel, class Form>
-void Simulation<Dim, Kernel, Form>::advance(double dt) {
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+void Simulation<Dim, Kernel, Form, Symmetrisation>::advance(double dt) {
   const double t0 = omp_get_wtime();
   double inside = shares_.neighbour + shares_.pair + shares_.integrate;
   integrator_.step(p_, dt, [this](physics::Particles<Dim>&) { evaluate(); });
+  std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), Kernel::support); }, smoothing_rule_);
   physics::update_eos(p_, eos_);
   time_ += dt;
   ++step_;
@@ -77,8 +83,8 @@ void Simulation<Dim, Kernel, Form>::advance(double dt) {
   shares_.integrate += omp_get_wtime() - t0 - inside;
 }
 
-template <int Dim, class Kernel, class Form>
-void Simulation<Dim, Kernel, Form>::check_state() const {
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+void Simulation<Dim, Kernel, Form, Symmetrisation>::check_state() const {
   if (const auto bad = physics::find_bad_particle(p_)) {
     std::ostringstream msg;
     msg.precision(6);
@@ -90,8 +96,8 @@ void Simulation<Dim, Kernel, Form>::check_state() const {
   }
 }
 
-template <int Dim, class Kernel, class Form>
-RunResult<Dim> Simulation<Dim, Kernel, Form>::run(const RunOptions& options) {
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptions& options) {
   namespace fs = std::filesystem;
   RunResult<Dim> result;
   const double wall0 = omp_get_wtime();
@@ -178,11 +184,18 @@ RunResult<Dim> Simulation<Dim, Kernel, Form>::run(const RunOptions& options) {
   return result;
 }
 
-template class Simulation<1, physics::CubicSpline<1>, physics::PaperForm>;
-template class Simulation<2, physics::CubicSpline<2>, physics::PaperForm>;
-template class Simulation<3, physics::CubicSpline<3>, physics::PaperForm>;
-template class Simulation<1, physics::CubicSpline<1>, physics::VolumeForm>;
-template class Simulation<2, physics::CubicSpline<2>, physics::VolumeForm>;
-template class Simulation<3, physics::CubicSpline<3>, physics::VolumeForm>;
+
+template class Simulation<1, physics::CubicSpline<1>, physics::PaperForm, physics::MeanSmoothingLength>;
+template class Simulation<1, physics::CubicSpline<1>, physics::PaperForm, physics::MeanKernel>;
+template class Simulation<1, physics::CubicSpline<1>, physics::VolumeForm, physics::MeanSmoothingLength>;
+template class Simulation<1, physics::CubicSpline<1>, physics::VolumeForm, physics::MeanKernel>;
+template class Simulation<2, physics::CubicSpline<2>, physics::PaperForm, physics::MeanSmoothingLength>;
+template class Simulation<2, physics::CubicSpline<2>, physics::PaperForm, physics::MeanKernel>;
+template class Simulation<2, physics::CubicSpline<2>, physics::VolumeForm, physics::MeanSmoothingLength>;
+template class Simulation<2, physics::CubicSpline<2>, physics::VolumeForm, physics::MeanKernel>;
+template class Simulation<3, physics::CubicSpline<3>, physics::PaperForm, physics::MeanSmoothingLength>;
+template class Simulation<3, physics::CubicSpline<3>, physics::PaperForm, physics::MeanKernel>;
+template class Simulation<3, physics::CubicSpline<3>, physics::VolumeForm, physics::MeanSmoothingLength>;
+template class Simulation<3, physics::CubicSpline<3>, physics::VolumeForm, physics::MeanKernel>;
 
 }  // namespace sph::driver

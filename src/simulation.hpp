@@ -54,7 +54,8 @@ struct RunResult {
   std::vector<std::filesystem::path> snapshots;
 };
 
-template <int Dim, class Kernel = physics::CubicSpline<Dim>, class Form = physics::PaperForm>
+template <int Dim, class Kernel = physics::CubicSpline<Dim>, class Form = physics::PaperForm,
+          class Symmetrisation = physics::MeanSmoothingLength>
 class Simulation {
  public:
   explicit Simulation(const Deck& deck);
@@ -69,6 +70,7 @@ class Simulation {
   physics::Particles<Dim>& particles() { return p_; }
   const physics::Particles<Dim>& particles() const { return p_; }
   const neighbour::VerletList<Dim>& neighbours() const { return neighbours_; }
+  const physics::SmoothingLengthRule& smoothing_rule() const { return smoothing_rule_; }
   double time() const { return time_; }
   long step() const { return step_; }
   double time_step() const { return physics::courant_time_step(p_, deck_.courant); }
@@ -81,8 +83,8 @@ class Simulation {
   physics::Particles<Dim> p_;
   std::vector<physics::EquationOfState> eos_;
   neighbour::VerletList<Dim> neighbours_;
-  physics::PairRates<Dim, Kernel, physics::MonaghanViscosity, Form> pair_rates_;
-  physics::ConstantSmoothingLength smoothing_rule_;
+  physics::PairRates<Dim, Kernel, physics::MonaghanViscosity, Form, Symmetrisation> pair_rates_;
+  physics::SmoothingLengthRule smoothing_rule_;
   physics::Leapfrog<Dim> integrator_;
   TimeShares shares_;
   double time_ = 0.0;

@@ -21,15 +21,19 @@ endif()
 # ---------------------------------------------------------------------------
 
 # The Sod shock tube: run the deck, measure against the exact solution.
-add_library(sph_sod STATIC sod.cpp)
+add_library(sph_sod STATIC sod.cpp transition_width.cpp)
 target_link_libraries(sph_sod PUBLIC sph_validation sph_driver)
 
 add_executable(sod_validation sod_validation.cpp)
 target_link_libraries(sod_validation PRIVATE sph_sod CLI11::CLI11)
 target_compile_definitions(sod_validation PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(sod_report sod_report.cpp)
+target_link_libraries(sod_report PRIVATE sph_sod CLI11::CLI11)
+target_compile_definitions(sod_report PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 if(BUILD_TESTING)
-  add_executable(test_sod tests/main.cpp tests/test_sod.cpp)
+  add_executable(test_sod tests/main.cpp tests/test_sod.cpp tests/test_sod_runs.cpp tests/test_transition_width.cpp)
   target_link_libraries(test_sod PRIVATE sph_sod Catch2::Catch2)
   target_compile_definitions(test_sod PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_sod WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -38,7 +42,8 @@ endif()
 # Opt-in validation reports (not part of ctest): cmake --build build --target validation
 add_custom_target(validation
   COMMAND sod_validation ${PROJECT_SOURCE_DIR}/cases/sod.toml --out ${PROJECT_SOURCE_DIR}/reports/sod --threads 2
+  COMMAND sod_report --out ${PROJECT_SOURCE_DIR}/reports/sod_runs --threads 2
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  DEPENDS sod_validation
-  COMMENT "Sod shock tube report in reports/sod"
+  DEPENDS sod_validation sod_report
+  COMMENT "Sod shock tube reports in reports/sod and reports/sod_runs"
   USES_TERMINAL)

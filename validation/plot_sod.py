@@ -139,8 +139,11 @@ def main(argv):
         if exact is not None:
             ax.plot(exact["x"], exact[exact_cols[key]], "k-", lw=1.2, label="exact", zorder=3)
         for k, (data, label) in enumerate(profiles):
-            ax.plot(data["x"], data[key], linestyle="none", marker=markers[k % len(markers)],
-                    ms=2.5, alpha=0.8, label=label, zorder=2)
+            # only the particles inside the window, so that the padding beyond
+            # [xmin, xmax] (free ends flying off) does not set the y range
+            inside = [i for i, x in enumerate(data["x"]) if args.xmin <= x <= args.xmax]
+            ax.plot([data["x"][i] for i in inside], [data[key][i] for i in inside], linestyle="none",
+                    marker=markers[k % len(markers)], ms=2.5, alpha=0.8, label=label, zorder=2)
         ax.set_xlim(args.xmin, args.xmax)
         ax.set_xlabel("$x$")
         ax.set_ylabel(ylabel)

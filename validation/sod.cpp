@@ -2,6 +2,8 @@
 
 #include "src/run.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <variant>
 
@@ -22,12 +24,38 @@ ExactRiemann riemann_problem_of(const driver::Deck& deck) {
   return ExactRiemann(state(left), state(right), gas->gamma, right.lower[0]);
 }
 
+std::vector<SodVariant> paper_sod_variants() {
+  return {
+      {"constant_h", "constant h, unequal masses", "sod.toml", {}, true},
+      {"benz", "Benz variable h", "sod.toml", {"numerics.smoothing_length_rule=benz"}, true},
+      {"steinmetz_muller", "Steinmetz-Muller variable h", "sod.toml",
+       {"numerics.smoothing_length_rule=steinmetz_muller"}, true},
+      {"equal_mass", "constant h, equal masses", "sod_equal_mass.toml", {}, true},
+      {"equal_mass_block_h", "equal masses, h = 2 dx per block (sensitivity)", "sod_equal_mass.toml",
+       {"block.0.smoothing_length=0.0028089887640449438", "block.1.smoothing_length=0.022727272727272728"}, false},
+  };
+}
+
+void measure_widths(SodRun& r) {
+  const auto w = r.exact.waves();
+  const double x0 = r.exact.x0(), t = r.time;
+  const double shock = x0 + w.right_head * t, contact = x0 + w.contact * t, tail = x0 + w.left_tail * t;
+  r.shock = transition_width(r.x, r.rho, shock + 0.05, contact, r.exact.right().rho, r.exact.rho_star_right());
+  r.contact = transition_width(r.x, r.rho, 0.5 * (contact + shock), tail, r.exact.rho_star_right(),
+                               r.exact.rho_star_left());
+}
+
 SodRun run_sod(const driver::Deck& deck, const driver::RunOptions& options, double xmin, double xmax) {
-  SodRun r{0, 0, {}, {}, {}, {}, {}, riemann_problem_of(deck), {}, 0, 0, 0, 0};
+  SodRun r{0, 0, {}, {}, {}, {}, {}, riemann_problem_of(deck), {}, {}, {}, {}, {}, 0, 0, 0, 0};
   const auto result = driver::with_simulation<1>(deck, [&](auto& sim) {
     const auto run = sim.run(options);
     const auto& p = sim.particles();
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    std::vector<std::size_t> order(p.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.x[a][0] < p.x[b][0]; });
+    for (std::size_t i : order) {
+      r.h.push_back(p.h[i]);
+      r.id.push_back(p.id[i]);
       r.x.push_back(p.x[i][0]);
       r.u.push_back(p.v[i][0]);
       r.rho.push_back(p.rho[i]);
@@ -39,6 +67,7 @@ SodRun run_sod(const driver::Deck& deck, const driver::RunOptions& options, doub
   r.time = result.time;
   r.steps = result.steps;
   r.errors = l1_errors(r.x, r.rho, r.u, r.p, r.e, r.exact, r.time, xmin, xmax);
+  measure_widths(r);
   r.momentum_start = result.start.momentum[0];
   r.momentum_end = result.end.momentum[0];
   r.energy_start = result.start.energy();

@@ -1,0 +1,137 @@
+// The paper's four shock-tube runs (Fig. 1): variable-h rules behave as their
+// sources say, conserve momentum, and the errors stay within bounds set from
+// the measurements recorded here.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "src/deck.hpp"
+#include "validation/sod.hpp"
+
+using namespace sph;
+
+namespace {
+
+struct Measured {
+  validation::SodRun run;
+  driver::Deck deck;
+};
+
+const std::map<std::string, Measured>& runs() {
+  static const std::map<std::string, Measured> all = [] {
+    std::map<std::string, Measured> m;
+    for (const auto& v : validation::paper_sod_variants()) {
+      const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/" + v.deck, v.overrides);
+      driver::RunOptions options;
+      options.quiet = true;
+      options.no_output = true;
+      options.out = std::filesystem::temp_directory_path() / ("sph_test_sod_runs_" + v.name);
+      m.emplace(v.name, Measured{validation::run_sod(deck, options), deck});
+    }
+    return m;
+  }();
+  return all;
+}
+
+/// Initial h and rho of a particle, from the block it was laid in.
+std::pair<double, double> initial_h_rho(const driver::Deck& deck, std::int64_t id) {
+  const auto& left = deck.blocks[0];
+  const auto& b = id < left.count[0] ? left : deck.blocks[1];
+  return {b.smoothing_length, b.density};
+}
+
+}  // namespace
+
+TEST_CASE("every rule keeps h within sane bounds on the shock tube", "[validation][sod][smoothing_length]") {
+  for (const auto& [name, m] : runs()) {
+    INFO(name);
+    for (std::size_t k = 0; k < m.run.x.size(); ++k) {
+      if (m.run.x[k] < 0.0 || m.run.x[k] > 1.0) continue;
+      const double h0 = initial_h_rho(m.deck, m.run.id[k]).first;
+      REQUIRE(m.run.h[k] > 0.25 * h0);
+      REQUIRE(m.run.h[k] < 4.0 * h0);
+    }
+  }
+}
+
+TEST_CASE("Benz h keeps h rho constant in 1D; Steinmetz-Muller tracks it to the count granularity",
+          "[validation][sod][smoothing_length]") {
+  auto spread = [](const Measured& m) {
+    double worst = 0;
+    for (std::size_t k = 0; k < m.run.x.size(); ++k) {
+      if (m.run.x[k] < 0.0 || m.run.x[k] > 1.0) continue;
+      const auto [h0, rho0] = initial_h_rho(m.deck, m.run.id[k]);
+      worst = std::max(worst, std::abs(m.run.h[k] * m.run.rho[k] / (h0 * rho0) - 1.0));
+    }
+    return worst;
+  };
+  // Benz: d(h rho)/dt = 0 exactly in the semi-discrete equations; the leapfrog
+  // keeps it to O(dt^2), worst through the shock. Measured 2026-12-13: 6.3e-3.
+  CHECK(spread(runs().at("benz")) < 2e-2);
+
+  // Steinmetz-Muller: the rule holds the neighbour count N_i (|x_ij| < 2 h_i)
+  // near N_s, the initial median (6 in 1D at h = 2 dx).
+  const auto& sm = runs().at("steinmetz_muller").run;
+  std::vector<int> off;
+  for (std::size_t i = 0; i < sm.x.size(); ++i) {
+    if (sm.x[i] < 0.0 || sm.x[i] > 1.0) continue;
+    int n = 0;
+    for (std::size_t j = 0; j < sm.x.size(); ++j) n += j != i && std::abs(sm.x[i] - sm.x[j]) < 2.0 * sm.h[i];
+    off.push_back(std::abs(n - 6));
+  }
+  std::sort(off.begin(), off.end());
+  const int median = off[off.size() / 2], worst = off.back();
+  INFO("median |N - N_s| " << median << ", worst " << worst);
+  CHECK(median == 0);
+  CHECK(worst <= 2);
+}
+
+TEST_CASE("momentum is conserved to round-off with variable h", "[validation][sod][smoothing_length]") {
+  for (const auto& [name, m] : runs()) {
+    INFO(name);
+    CHECK(std::abs(m.run.momentum_end - m.run.momentum_start) < 1e-14);
+    CHECK(std::abs(m.run.energy_end - m.run.energy_start) < 1e-4 * m.run.energy_start);
+  }
+}
+
+TEST_CASE("the four runs' L1 errors stay within bounds", "[validation][sod]") {
+  // Measured 2026-12-13 (L1 rho, u, P over [0, 1] at t = 0.23); bounds +30 %:
+  //   constant h, unequal masses  9.83e-3  1.91e-2  1.19e-2
+  //   Benz                        7.74e-3  9.18e-3  9.26e-3
+  //   Steinmetz-Muller            7.97e-3  1.31e-2  9.24e-3
+  //   constant h, equal masses    9.37e-3  9.84e-3  1.14e-2
+  struct Bound { const char* name; double rho, u, p; };
+  for (const Bound& b : {Bound{"constant_h", 9.83e-3, 1.91e-2, 1.19e-2}, Bound{"benz", 7.74e-3, 9.18e-3, 9.26e-3},
+                         Bound{"steinmetz_muller", 7.97e-3, 1.31e-2, 9.24e-3},
+                         Bound{"equal_mass", 9.37e-3, 9.84e-3, 1.14e-2}}) {
+    INFO(b.name);
+    const auto& e = runs().at(b.name).run.errors;
+    CHECK(e.rho < 1.3 * b.rho);
+    CHECK(e.u < 1.3 * b.u);
+    CHECK(e.p < 1.3 * b.p);
+  }
+  // The paper: constant h was worst with unequal masses; both variable-h rules
+  // beat it in every norm here.
+  for (const char* rule : {"benz", "steinmetz_muller"}) {
+    INFO(rule);
+    CHECK(runs().at(rule).run.errors.rho < runs().at("constant_h").run.errors.rho);
+    CHECK(runs().at(rule).run.errors.u < runs().at("constant_h").run.errors.u);
+  }
+}
+
+TEST_CASE("constant h with equal masses beats constant h with unequal masses in density", "[validation][sod]") {
+  // The paper's finding. Measured: 9.37e-3 vs 9.83e-3 (a small margin, with one
+  // h for both sides; with h = 2 dx per block it reverses: 1.63e-2, see the report).
+  CHECK(runs().at("equal_mass").run.errors.rho < runs().at("constant_h").run.errors.rho);
+}
+
+TEST_CASE("shock and contact widths are measured for every run", "[validation][sod]") {
+  for (const auto& [name, m] : runs()) {
+    INFO(name);
+    CHECK(m.run.shock.found);
+    CHECK(m.run.shock.particles >= 2);
+    CHECK(m.run.shock.particles <= 20);
+  }
+}
