@@ -6,5 +6,5 @@ target_link_libraries(sph_neighbour INTERFACE nanoflann::nanoflann OpenMP::OpenM
 if(BUILD_TESTING)
   add_executable(test_neighbour tests/main.cpp tests/test_neighbour.cpp)
   target_link_libraries(test_neighbour PRIVATE sph_neighbour Catch2::Catch2)
-  catch_discover_tests(test_neighbour)
+  catch_discover_tests(test_neighbour PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()

@@ -41,6 +41,11 @@ class VerletList {
     return false;
   }
 
+  /// Whether the current list is complete for `cutoff` at positions `x`.
+  bool valid_for(const double* x, std::size_t n, double cutoff) const {
+    return n == built_n_ && still_valid(x, n, cutoff);
+  }
+
   /// Unconditional rebuild (e.g. after particles were reordered).
   void rebuild(const double* x, std::size_t n, double cutoff);
 

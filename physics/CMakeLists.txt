@@ -7,5 +7,5 @@ target_link_libraries(sph_physics PUBLIC sph_neighbour Eigen3::Eigen OpenMP::Ope
 if(BUILD_TESTING)
   add_executable(test_physics tests/main.cpp tests/test_kernel.cpp tests/test_eos.cpp tests/test_equations.cpp)
   target_link_libraries(test_physics PRIVATE sph_physics Catch2::Catch2)
-  catch_discover_tests(test_physics)
+  catch_discover_tests(test_physics PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()

@@ -80,7 +80,7 @@ class PairRates {
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
 void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                                                 const Viscosity& viscosity) {
-  const std::size_t n = p.size();
+  const std::size_t n = p.real();  // rows and sums of real particles only; ghosts are partners
   slots_.resize(pairs.pairs());
   const auto* row_begin = pairs.row_begin.data();
   const auto* partner = pairs.partner.data();

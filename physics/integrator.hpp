@@ -25,7 +25,7 @@ class Leapfrog {
   /// rates at the state it is given (called exactly once).
   template <class Evaluate>
   void step(Particles<Dim>& p, double dt, Evaluate&& evaluate) {
-    const std::size_t n = p.size();
+    const std::size_t n = p.real();
     v_half_.resize(n);
     rho_half_.resize(n);
     e_half_.resize(n);

@@ -70,7 +70,14 @@ struct Particles {
         [&](const FieldInfo& info, const auto& field) { f(info, field); });
   }
 
+  /// Ghost (image) particles of the boundaries sit after the real ones, at
+  /// [real(), size()); they take part in pair terms only. Every per-particle
+  /// loop of the integrator, EOS, time step, totals and output runs over
+  /// [0, real()).
+  std::size_t ghosts = 0;
+
   std::size_t size() const { return x.size(); }
+  std::size_t real() const { return x.size() - ghosts; }
 
   void resize(std::size_t n) {
     for_each_field([n](const FieldInfo&, auto& field) { field.resize(n); });
@@ -89,6 +96,7 @@ struct Particles {
 
   /// Reorder every field so that new particle k is old particle order[k].
   void permute(const std::vector<std::size_t>& order) {
+    ghosts = 0;  // images refer to real particles by index: rebuild them after
     for_each_field([&order](const FieldInfo&, auto& field) {
       std::remove_reference_t<decltype(field)> moved(field.size());
       for (std::size_t k = 0; k < order.size(); ++k) moved[k] = field[order[k]];

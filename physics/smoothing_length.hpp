@@ -38,7 +38,7 @@ struct ConstantSmoothingLength {
 struct BenzSmoothingLength {
   template <int Dim>
   void rates(Particles<Dim>& p) const {
-    const std::size_t n = p.size();
+    const std::size_t n = p.real();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) p.dh_dt[i] = -p.h[i] * p.drho_dt[i] / (Dim * p.rho[i]);
   }
@@ -70,8 +70,8 @@ struct SteinmetzMullerSmoothingLength {
   template <int Dim>
   const std::vector<int>& neighbour_counts(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                                            double support) {
-    const std::size_t n = p.size();
-    count.assign(n, 0);
+    const std::size_t n = p.real();
+    count.assign(p.size(), 0);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t s = pairs.row_begin[i]; s < pairs.row_begin[i + 1]; ++s) {
         const std::size_t j = pairs.partner[s];
@@ -87,12 +87,12 @@ struct SteinmetzMullerSmoothingLength {
   void after_step(Particles<Dim>& p, const neighbour::HalfPairList& pairs, double support) {
     neighbour_counts(p, pairs, support);
     if (target_neighbours <= 0.0) {  // first call: the initial state sets N_s
-      std::vector<int> sorted = count;
+      std::vector<int> sorted(count.begin(), count.begin() + p.real());
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
       target_neighbours = sorted.empty() ? 1.0 : std::max(1, sorted[sorted.size() / 2]);
       return;
     }
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t i = 0; i < p.real(); ++i) {
       const double ratio = count[i] > 0 ? target_neighbours / count[i] : 1e30;
       const double factor = 0.5 * (1.0 + std::pow(ratio, 1.0 / Dim));
       p.h[i] *= std::clamp(factor, 0.5, 2.0);

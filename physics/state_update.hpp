@@ -19,7 +19,7 @@ namespace sph::physics {
 /// call the compiler can inline.
 template <int Dim>
 void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_material) {
-  const std::size_t n = p.size();
+  const std::size_t n = p.real();
   for (std::size_t k = 0; k < eos_of_material.size(); ++k) {
     std::visit(
         [&](const auto& eos) {
@@ -38,7 +38,7 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
 /// The paper's time step dt = C min_i h_i / (c_i + v_max), v_max = max_i |v_i|.
 template <int Dim>
 double courant_time_step(const Particles<Dim>& p, double courant) {
-  const std::size_t n = p.size();
+  const std::size_t n = p.real();
   double v2_max = 0.0;
 #pragma omp parallel for reduction(max : v2_max) schedule(static)
   for (std::size_t i = 0; i < n; ++i) v2_max = std::fmax(v2_max, p.v[i].squaredNorm());
@@ -62,7 +62,7 @@ struct Totals {
 template <int Dim>
 Totals<Dim> totals(const Particles<Dim>& p) {
   Totals<Dim> t;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.real(); ++i) {
     t.mass += p.m[i];
     t.momentum += p.m[i] * p.v[i];
     t.kinetic_energy += 0.5 * p.m[i] * p.v[i].squaredNorm();
@@ -81,7 +81,7 @@ struct BadParticle {
 
 template <int Dim>
 std::optional<BadParticle> find_bad_particle(const Particles<Dim>& p) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < p.real(); ++i) {
     for (int a = 0; a < Dim; ++a) {
       if (!std::isfinite(p.x[i][a])) return BadParticle{i, "position", p.x[i][a]};
       if (!std::isfinite(p.v[i][a])) return BadParticle{i, "velocity", p.v[i][a]};

@@ -35,6 +35,21 @@ const std::vector<KeySpec> kKeys = {
     {"output", "enabled", K::boolean, Q::dimensionless, "true", "write .vtu snapshots and the .pvd series"},
     {"output", "directory", K::string, Q::dimensionless, "", "output folder (default out/<deck file name>)"},
     {"output", "interval", K::number, Q::time, "", "simulated time between snapshots (default end_time/20)"},
+    {"output", "times", K::numbers, Q::time, "[]", "extra snapshot times (e.g. the paper's figure times)"},
+    {"body_force", "gravity", K::numbers, Q::acceleration, "", "constant body force per unit mass, one value per dimension (default 0)"},
+    {"perturbation", "kind", K::string, Q::dimensionless, "", "initial velocity perturbation: rayleigh_taylor (the paper's divergence-free mode, §1.2)"},
+    {"perturbation", "u0", K::number, Q::velocity, "", "rayleigh_taylor: U0 (required)"},
+    {"perturbation", "v0", K::number, Q::velocity, "", "rayleigh_taylor: V0 (required; U0 = V0 makes the field divergence-free)"},
+    {"perturbation", "wavelength", K::number, Q::length, "", "rayleigh_taylor: lambda, k = 2 pi / lambda (required)"},
+    {"perturbation", "interface", K::number, Q::length, "0", "rayleigh_taylor: height y0 of the contact"},
+    {"boundary", "type", K::string, Q::dimensionless, "", "wall (straight, any orientation), circle_wall (fluid inside) or periodic (required)"},
+    {"boundary", "point", K::numbers, Q::length, "", "wall: a point of the wall"},
+    {"boundary", "normal", K::numbers, Q::dimensionless, "", "wall: normal pointing into the fluid (normalised on input)"},
+    {"boundary", "centre", K::numbers, Q::length, "", "circle_wall: centre"},
+    {"boundary", "radius", K::number, Q::length, "", "circle_wall: radius"},
+    {"boundary", "axis", K::integer, Q::dimensionless, "", "periodic: axis (0 = x, 1 = y, 2 = z)"},
+    {"boundary", "lower", K::number, Q::length, "", "periodic: lower end of the period"},
+    {"boundary", "upper", K::number, Q::length, "", "periodic: upper end of the period"},
     {"material", "name", K::string, Q::dimensionless, "", "name the blocks refer to (required)"},
     {"material", "eos", K::string, Q::dimensionless, "", "ideal_gas | isothermal | mie_gruneisen (required)"},
     {"material", "gamma", K::number, Q::dimensionless, "1.4", "ideal_gas: adiabatic index in P = (gamma - 1) rho e"},
@@ -48,10 +63,19 @@ const std::vector<KeySpec> kKeys = {
     {"material", "gruneisen", K::number, Q::dimensionless, "", "mie_gruneisen: Gamma of eq. (9) (default from library)"},
     {"material", "form", K::string, Q::dimensionless, "'consistent'", "mie_gruneisen: consistent (Gamma rho = Gamma0 rho0, PUFF) or literal (Gamma constant)"},
     {"block", "material", K::string, Q::dimensionless, "", "name of the block's material (required)"},
+    {"block", "shape", K::string, Q::dimensionless, "'lattice'", "lattice (rectangular, optionally rotated) or rings (concentric, 2D)"},
+    {"block", "rotation", K::number, Q::angle, "0", "lattice: rotation of the lattice about `lower` (2D), e.g. \"72 deg\""},
+    {"block", "centre", K::numbers, Q::length, "", "rings: centre (required)"},
+    {"block", "inner_radius", K::number, Q::length, "0", "rings: inner radius of the first ring's cell"},
+    {"block", "outer_radius", K::number, Q::length, "", "rings: outer radius of the last ring's cell (required)"},
+    {"block", "ring_spacing", K::number, Q::length, "", "rings: radial distance between rings (required)"},
+    {"block", "arc_spacing", K::number, Q::length, "", "rings: distance between particles along a ring (required)"},
+    {"block", "hydrostatic", K::boolean, Q::dimensionless, "false", "stratify the density for rest under [body_force] gravity (isothermal EOS: rho = density exp(g.(x - reference_point)/c^2))"},
+    {"block", "reference_point", K::numbers, Q::length, "", "hydrostatic: where the density is `density` (default the origin)"},
     {"block", "lower", K::numbers, Q::length, "", "lower corner of the lattice, one value per dimension (required)"},
     {"block", "count", K::integers, Q::dimensionless, "", "particles along each axis (required)"},
-    {"block", "spacing", K::number, Q::length, "", "lattice spacing (required); mass = density * spacing^dimension"},
-    {"block", "smoothing_length", K::number, Q::length, "", "initial smoothing length h (default 2 * spacing)"},
+    {"block", "spacing", K::number, Q::length, "", "lattice: spacing (required); mass = density * spacing^dimension"},
+    {"block", "smoothing_length", K::number, Q::length, "", "initial smoothing length h (default 2 * spacing; rings: 2 sqrt(ring_spacing arc_spacing))"},
     {"block", "density", K::number, Q::density, "", "initial density (default the material's reference density)"},
     {"block", "specific_internal_energy", K::number, Q::specific_energy, "0", "initial specific internal energy e"},
     {"block", "velocity", K::numbers, Q::velocity, "", "initial velocity, one value per dimension (default 0)"},
@@ -115,6 +139,15 @@ class Section {
     const toml::array* a = array(key, size);
     std::vector<double> out;
     for (const toml::node& n : *a) out.push_back(to_number(&n, key));
+    return out;
+  }
+  /// An array of any length.
+  std::vector<double> numbers_any(const std::string& key) {
+    const toml::node* n = value_node(key);
+    const toml::array* a = n->as_array();
+    if (!a) src_.fail(path(key), n, "must be an array");
+    std::vector<double> out;
+    for (const toml::node& e : *a) out.push_back(to_number(&e, key));
     return out;
   }
   std::vector<long> integers(const std::string& key, std::size_t size) {
@@ -357,9 +390,9 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
 
   for (const auto& [k, node] : root) {
     const std::string key(k.str());
-    static const char* sections[] = {"case", "numerics", "viscosity", "output", "material", "block"};
+    static const char* sections[] = {"case", "numerics", "viscosity", "output", "material", "block", "boundary", "body_force", "perturbation"};
     if (std::none_of(std::begin(sections), std::end(sections), [&](const char* s) { return key == s; }))
-      src.fail(key, &node, "unknown section (known: case, numerics, viscosity, output, [[material]], [[block]])");
+      src.fail(key, &node, "unknown section (known: case, numerics, viscosity, output, body_force, perturbation, [[material]], [[block]], [[boundary]])");
   }
 
   Deck deck;
@@ -416,6 +449,57 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
                                              : std::filesystem::path("out") / file.stem();
   deck.output_interval = o.has("interval") ? o.number("interval") : deck.end_time / 20.0;
   o.require(deck.output_interval > 0.0, "interval", "> 0", deck.output_interval);
+  deck.output_times = o.numbers_any("times");
+  for (double t : deck.output_times) o.require(t > 0.0, "times", "> 0", t);
+
+  Section bf(subtable(root, "body_force", src), "body_force", "body_force", src);
+  bf.reject_unknown();
+  deck.gravity = bf.has("gravity") ? bf.numbers("gravity", dim) : std::vector<double>(dim, 0.0);
+
+  Section pt(subtable(root, "perturbation", src), "perturbation", "perturbation", src);
+  pt.reject_unknown();
+  if (pt.has("kind")) {
+    deck.perturbation.kind = pt.string("kind");
+    pt.require(deck.perturbation.kind == "rayleigh_taylor", "kind", "rayleigh_taylor", "'" + deck.perturbation.kind + "'");
+    pt.require(dim == 2, "kind", "used in a 2D deck", static_cast<double>(dim));
+    deck.perturbation.u0 = pt.number("u0");
+    deck.perturbation.v0 = pt.number("v0");
+    deck.perturbation.wavelength = pt.number("wavelength");
+    pt.require(deck.perturbation.wavelength > 0.0, "wavelength", "> 0", deck.perturbation.wavelength);
+    deck.perturbation.interface = pt.number("interface");
+  }
+
+  const auto boundaries = entries(root, "boundary", src);
+  for (std::size_t k = 0; k < boundaries.size(); ++k) {
+    Section s(boundaries[k], "boundary", "boundary." + std::to_string(k), src);
+    BoundarySpec b;
+    b.type = s.string("type");
+    if (b.type == "wall") {
+      s.reject_unknown({"type", "point", "normal"}, " for a wall");
+      b.point = s.numbers("point", dim);
+      b.normal = s.numbers("normal", dim);
+      double len = 0.0;
+      for (double c : b.normal) len += c * c;
+      s.require(len > 0.0, "normal", "a non-zero vector", std::sqrt(len));
+      for (double& c : b.normal) c /= std::sqrt(len);
+    } else if (b.type == "circle_wall") {
+      s.reject_unknown({"type", "centre", "radius"}, " for a circle_wall");
+      s.require(dim == 2, "type", "circle_wall in a 2D deck", static_cast<double>(dim));
+      b.centre = s.numbers("centre", dim);
+      b.radius = s.number("radius");
+      s.require(b.radius > 0.0, "radius", "> 0", b.radius);
+    } else if (b.type == "periodic") {
+      s.reject_unknown({"type", "axis", "lower", "upper"}, " for a periodic boundary");
+      b.axis = static_cast<int>(s.integer("axis"));
+      s.require(b.axis >= 0 && b.axis < static_cast<int>(dim), "axis", "0 .. dimension - 1", b.axis);
+      b.lower = s.number("lower");
+      b.upper = s.number("upper");
+      s.require(b.upper > b.lower, "upper", "> lower", b.upper);
+    } else {
+      s.require(false, "type", "wall, circle_wall or periodic", "'" + b.type + "'");
+    }
+    deck.boundaries.push_back(std::move(b));
+  }
 
   const auto materials = entries(root, "material", src);
   if (materials.empty()) src.fail("material", nullptr, "the deck defines no [[material]]");
@@ -435,6 +519,8 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
     Section s(blocks[k], "block", "block." + std::to_string(k), src);
     s.reject_unknown();
     BlockSpec b;
+    b.shape = s.string("shape");
+    s.require(b.shape == "lattice" || b.shape == "rings", "shape", "lattice or rings", "'" + b.shape + "'");
     const std::string material = s.string("material");
     const auto it = std::find_if(deck.materials.begin(), deck.materials.end(),
                                  [&](const MaterialSpec& m) { return m.name == material; });
@@ -442,11 +528,34 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
     for (const MaterialSpec& m : deck.materials) names += (names.empty() ? "" : ", ") + m.name;
     s.require(it != deck.materials.end(), "material", "a [[material]] name (" + names + ")", "'" + material + "'");
     b.material = static_cast<std::size_t>(it - deck.materials.begin());
-    b.lower = s.numbers("lower", dim);
-    b.count = s.integers("count", dim);
-    for (long c : b.count) s.require(c >= 1, "count", ">= 1 along every axis", static_cast<double>(c));
-    b.spacing = s.number("spacing");
-    s.require(b.spacing > 0.0, "spacing", "> 0", b.spacing);
+    if (b.shape == "lattice") {
+      s.reject_unknown({"material", "shape", "lower", "count", "spacing", "rotation", "smoothing_length", "density",
+                        "specific_internal_energy", "velocity", "hydrostatic", "reference_point"},
+                       " for shape 'lattice'");
+      b.lower = s.numbers("lower", dim);
+      b.count = s.integers("count", dim);
+      for (long c : b.count) s.require(c >= 1, "count", ">= 1 along every axis", static_cast<double>(c));
+      b.spacing = s.number("spacing");
+      s.require(b.spacing > 0.0, "spacing", "> 0", b.spacing);
+      b.rotation = s.number("rotation");
+      s.require(b.rotation == 0.0 || dim == 2, "rotation", "0 outside 2D", b.rotation);
+    } else {
+      s.reject_unknown({"material", "shape", "centre", "inner_radius", "outer_radius", "ring_spacing", "arc_spacing",
+                        "smoothing_length", "density", "specific_internal_energy", "velocity"},
+                       " for shape 'rings'");
+      s.require(dim == 2, "shape", "rings in a 2D deck", static_cast<double>(dim));
+      b.centre = s.numbers("centre", dim);
+      b.inner_radius = s.number("inner_radius");
+      b.outer_radius = s.number("outer_radius");
+      b.ring_spacing = s.number("ring_spacing");
+      b.arc_spacing = s.number("arc_spacing");
+      s.require(b.inner_radius >= 0.0, "inner_radius", ">= 0", b.inner_radius);
+      s.require(b.ring_spacing > 0.0, "ring_spacing", "> 0", b.ring_spacing);
+      s.require(b.arc_spacing > 0.0, "arc_spacing", "> 0", b.arc_spacing);
+      s.require(b.outer_radius >= b.inner_radius + b.ring_spacing, "outer_radius", ">= inner_radius + ring_spacing",
+                b.outer_radius);
+      b.spacing = std::sqrt(b.ring_spacing * b.arc_spacing);
+    }
     b.smoothing_length = s.has("smoothing_length") ? s.number("smoothing_length") : 2.0 * b.spacing;
     s.require(b.smoothing_length > 0.0, "smoothing_length", "> 0", b.smoothing_length);
     if (s.has("density")) {
@@ -459,6 +568,13 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
     s.require(b.density > 0.0, "density", "> 0", b.density);
     b.specific_internal_energy = s.number("specific_internal_energy");
     b.velocity = s.has("velocity") ? s.numbers("velocity", dim) : std::vector<double>(dim, 0.0);
+    if (b.shape == "lattice") {
+      b.hydrostatic = s.boolean("hydrostatic");
+      b.reference_point = s.has("reference_point") ? s.numbers("reference_point", dim) : std::vector<double>(dim, 0.0);
+      if (b.hydrostatic)
+        s.require(std::holds_alternative<physics::IsothermalGas>(it->eos), "hydrostatic",
+                  "used with an isothermal material", "material '" + material + "'");
+    }
     deck.blocks.push_back(std::move(b));
   }
   return deck;

@@ -29,13 +29,39 @@ struct MaterialSpec {
   double reference_density = 0.0;  ///< default block density [kg/m^3] (0: none)
 };
 
-/// A rectangular lattice of count[0] x count[1] (x count[2]) particles at
-/// `spacing`, cell-centred from `lower`: x = lower + (i + 1/2) spacing.
+/// A block of particles. shape "lattice": count[0] x count[1] (x count[2])
+/// particles at `spacing`, cell-centred from `lower`, x = lower + R(rotation)
+/// (i + 1/2) spacing (rotation about `lower`, 2D). shape "rings" (2D):
+/// concentric rings about `centre` at radii inner + (k + 1/2) ring_spacing up
+/// to outer_radius, each with round(2 pi r / arc_spacing) equally spaced
+/// particles; mass = density * ring area / particles on the ring.
 struct BlockSpec {
+  std::string shape = "lattice";
   std::size_t material = 0;
-  std::vector<double> lower, velocity;
+  std::vector<double> lower, velocity, centre, reference_point;
   std::vector<long> count;
   double spacing = 0.0, smoothing_length = 0.0, density = 0.0, specific_internal_energy = 0.0;
+  double rotation = 0.0;  ///< [rad], lattice only
+  double inner_radius = 0.0, outer_radius = 0.0, ring_spacing = 0.0, arc_spacing = 0.0;
+  bool hydrostatic = false;  ///< density stratified for rest under gravity (isothermal EOS)
+};
+
+/// A boundary: "wall" (a straight line/plane through `point`, unit `normal`
+/// into the fluid), "circle_wall" (the fluid inside `radius` about `centre`),
+/// or "periodic" (along `axis` between `lower` and `upper`).
+struct BoundarySpec {
+  std::string type;
+  std::vector<double> point, normal, centre;
+  double radius = 0.0, lower = 0.0, upper = 0.0;
+  int axis = 0;
+};
+
+/// An initial velocity perturbation added to the blocks' velocities. kind
+/// "rayleigh_taylor": the paper's divergence-free mode (§1.2),
+///   u = U0 sin(k x) (2 H(y - y0) - 1) exp(-k |y - y0|), v = V0 cos(k x) exp(-k |y - y0|).
+struct PerturbationSpec {
+  std::string kind;  ///< "" for none
+  double u0 = 0.0, v0 = 0.0, wavelength = 1.0, interface = 0.0;
 };
 
 struct Deck {
@@ -55,8 +81,12 @@ struct Deck {
   bool output_enabled = true;
   std::filesystem::path output_directory;
   double output_interval = 0.0;
+  std::vector<double> output_times;  ///< extra snapshot times
   std::vector<MaterialSpec> materials;
   std::vector<BlockSpec> blocks;
+  std::vector<BoundarySpec> boundaries;
+  std::vector<double> gravity;  ///< body force per unit mass, one value per dimension
+  PerturbationSpec perturbation;
 };
 
 enum class KeyKind { number, integer, string, boolean, numbers, integers };

@@ -1,36 +1,90 @@
 #pragma once
-// Initial particles from the deck's lattice blocks.
+// Initial particles from the deck's blocks, and the initial perturbation.
+#include <cmath>
 #include <stdexcept>
+#include <variant>
 
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
 
 namespace sph::driver {
 
-/// Lay every block's lattice: x = lower + (i + 1/2) spacing along each axis,
-/// mass = density * spacing^Dim (per unit depth in 2D, per unit area in 1D).
+namespace detail {
+
+/// Density at x of a block: uniform, or hydrostatic for an isothermal
+/// material, rho = density exp(g . (x - reference_point) / c^2), which solves
+/// dP/dx = rho g for P = P0 + c^2 (rho - rho0).
+template <int Dim>
+double block_density(const Deck& deck, const BlockSpec& b, const typename physics::Particles<Dim>::Vec& x) {
+  if (!b.hydrostatic) return b.density;
+  const auto& gas = std::get<physics::IsothermalGas>(deck.materials[b.material].eos);
+  double g_dot = 0.0;
+  for (int a = 0; a < Dim; ++a) g_dot += deck.gravity[a] * (x[a] - b.reference_point[a]);
+  return b.density * std::exp(g_dot / (gas.sound_speed * gas.sound_speed));
+}
+
+}  // namespace detail
+
+/// Lay every block. Lattice: x = lower + R(rotation) (i + 1/2) spacing, mass =
+/// density(x) * spacing^Dim (per unit depth in 2D, per unit area in 1D).
+/// Rings: radii inner + (k + 1/2) dr, n_k = round(2 pi r_k / arc) particles
+/// each (at least 1), mass = density * 2 pi r_k dr / n_k.
 template <int Dim>
 physics::Particles<Dim> particles_from_deck(const Deck& deck) {
   physics::Particles<Dim> p;
   using Vec = typename physics::Particles<Dim>::Vec;
+  constexpr double pi = 3.14159265358979323846;
   for (const BlockSpec& b : deck.blocks) {
+    Vec velocity;
+    for (int a = 0; a < Dim; ++a) velocity[a] = b.velocity[a];
+    const auto mat = static_cast<std::int64_t>(b.material);
+    if (b.shape == "rings") {
+      if constexpr (Dim == 2) {
+        const long rings = std::lround((b.outer_radius - b.inner_radius) / b.ring_spacing);
+        for (long k = 0; k < rings; ++k) {
+          const double r = b.inner_radius + (k + 0.5) * b.ring_spacing;
+          const long count = std::max(1L, std::lround(2.0 * pi * r / b.arc_spacing));
+          const double mass = b.density * 2.0 * pi * r * b.ring_spacing / count;
+          for (long q = 0; q < count; ++q) {
+            const double phi = 2.0 * pi * (q + 0.5 * (k % 2)) / count;  // stagger alternate rings
+            const Vec x(b.centre[0] + r * std::cos(phi), b.centre[1] + r * std::sin(phi));
+            p.push_back(x, velocity, b.density, b.specific_internal_energy, b.smoothing_length, mass, mat);
+          }
+        }
+      }
+      continue;
+    }
     long total = 1;
     for (long c : b.count) total *= c;
     double cell = 1.0;
     for (int a = 0; a < Dim; ++a) cell *= b.spacing;
-    const double mass = b.density * cell;
-    Vec velocity;
-    for (int a = 0; a < Dim; ++a) velocity[a] = b.velocity[a];
+    const double cs = std::cos(b.rotation), sn = std::sin(b.rotation);
     for (long k = 0; k < total; ++k) {
-      Vec x;
+      Vec local;
       long rest = k;
       for (int a = 0; a < Dim; ++a) {
         const long i = rest % b.count[a];
         rest /= b.count[a];
-        x[a] = b.lower[a] + (static_cast<double>(i) + 0.5) * b.spacing;
+        local[a] = (static_cast<double>(i) + 0.5) * b.spacing;
       }
-      p.push_back(x, velocity, b.density, b.specific_internal_energy, b.smoothing_length, mass,
-                  static_cast<std::int64_t>(b.material));
+      if constexpr (Dim == 2) local = Vec(cs * local[0] - sn * local[1], sn * local[0] + cs * local[1]);
+      Vec x;
+      for (int a = 0; a < Dim; ++a) x[a] = b.lower[a] + local[a];
+      const double rho = detail::block_density<Dim>(deck, b, x);
+      p.push_back(x, velocity, rho, b.specific_internal_energy, b.smoothing_length, rho * cell, mat);
+    }
+  }
+  if (deck.perturbation.kind == "rayleigh_taylor") {
+    if constexpr (Dim == 2) {
+      // Buruchenko (2002) §1.2: div u = 0 for U0 = V0.
+      const auto& pt = deck.perturbation;
+      const double k = 2.0 * pi / pt.wavelength;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const double x = p.x[i][0], y = p.x[i][1] - pt.interface;
+        const double decay = std::exp(-k * std::abs(y));
+        p.v[i][0] += pt.u0 * std::sin(k * x) * (y > 0 ? 1.0 : -1.0) * decay;
+        p.v[i][1] += pt.v0 * std::cos(k * x) * decay;
+      }
     }
   }
   return p;

@@ -40,6 +40,18 @@ Simulation<Dim, Kernel, Form, Symmetrisation>::Simulation(const Deck& deck)
   if (deck_.smoothing_length_rule == "benz") smoothing_rule_ = physics::BenzSmoothingLength{};
   if (deck_.smoothing_length_rule == "steinmetz_muller")
     smoothing_rule_ = physics::SteinmetzMullerSmoothingLength{deck_.target_neighbours, {}};
+  using Vec = typename physics::Particles<Dim>::Vec;
+  auto vec = [](const std::vector<double>& v) {
+    Vec out = Vec::Zero();
+    for (int a = 0; a < Dim && a < static_cast<int>(v.size()); ++a) out[a] = v[a];
+    return out;
+  };
+  for (const BoundarySpec& b : deck_.boundaries) {
+    if (b.type == "wall") boundaries_.planes.push_back({vec(b.point), vec(b.normal)});
+    if (b.type == "circle_wall") boundaries_.circles.push_back({vec(b.centre), b.radius});
+    if (b.type == "periodic") boundaries_.periodic.push_back({b.axis, b.lower, b.upper});
+  }
+  boundaries_.gravity = vec(deck_.gravity);
   neighbours_.set_skin(deck_.neighbour_skin * interaction_radius());
   evaluate();
   // A rule that measures the initial state (Steinmetz–Müller's N_s) does so here.
@@ -59,9 +71,20 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   const double t0 = omp_get_wtime();
   physics::update_eos(p_, eos_);
   const double t1 = omp_get_wtime();
-  neighbours_.update(p_.x[0].data(), p_.size(), interaction_radius());
+  const double cutoff = interaction_radius();
+  if (boundaries_.has_images()) {
+    // Images follow their sources; a new image set comes with each list build.
+    boundaries_.update_images(p_);
+    if (p_.ghosts == 0 || !neighbours_.valid_for(p_.x[0].data(), p_.size(), cutoff)) {
+      boundaries_.make_images(p_, cutoff + neighbours_.skin());
+      neighbours_.rebuild(p_.x[0].data(), p_.size(), cutoff);
+    }
+  } else {
+    neighbours_.update(p_.x[0].data(), p_.size(), cutoff);
+  }
   const double t2 = omp_get_wtime();
   pair_rates_.compute(p_, neighbours_.pairs(), deck_.viscosity);
+  boundaries_.add_body_force(p_);
   std::visit([&](const auto& rule) { rule.rates(p_); }, smoothing_rule_);
   const double t3 = omp_get_wtime();
   shares_.integrate += t1 - t0;
@@ -125,16 +148,22 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   int next_output = 1;
   const double end = deck_.end_time;
   const double eps = 1e-12 * end;
+  std::vector<double> extra_times = deck_.output_times;
+  std::sort(extra_times.begin(), extra_times.end());
+  std::size_t next_extra = 0;
+  while (next_extra < extra_times.size() && extra_times[next_extra] <= eps) ++next_extra;
   try {
     if (snapshots) write_snapshot();
     while (time_ < end - eps && step_ < max_steps) {
-      const double next_time = std::min(end, next_output * deck_.output_interval);
+      double next_time = std::min(end, next_output * deck_.output_interval);
+      if (next_extra < extra_times.size()) next_time = std::min(next_time, extra_times[next_extra]);
       double dt = time_step();
       if (time_ + dt > next_time - eps) dt = next_time - time_;
       advance(dt);
       if (time_ >= next_time - eps) {
         if (snapshots) write_snapshot();
         while (next_output * deck_.output_interval <= time_ + eps) ++next_output;
+        while (next_extra < extra_times.size() && extra_times[next_extra] <= time_ + eps) ++next_extra;
       }
       if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
         std::cout << "step " << step_ << "  t = " << time_ << "  dt = " << dt << "  pairs "
@@ -159,7 +188,7 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   summary.set("title", deck_.title);
   summary.set("status", status);
   summary.set("dimension", static_cast<long>(Dim));
-  summary.set("particles", static_cast<long>(p_.size()));
+  summary.set("particles", static_cast<long>(p_.real()));
   summary.set("threads", static_cast<long>(omp_get_max_threads()));
   summary.set("steps", result.steps);
   summary.set("time", result.time);
@@ -167,7 +196,7 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   summary.set("wall_seconds", result.wall_seconds);
   summary.set("cycles_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0);
   summary.set("particle_cycles_per_second",
-              result.wall_seconds > 0 ? result.steps * static_cast<double>(p_.size()) / result.wall_seconds : 0.0);
+              result.wall_seconds > 0 ? result.steps * static_cast<double>(p_.real()) / result.wall_seconds : 0.0);
   summary.set("neighbour_builds", static_cast<long>(result.neighbour_builds));
   summary.set("pairs", static_cast<long>(result.pairs));
   summary.set("snapshots", static_cast<long>(result.snapshots.size()));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "neighbour/verlet_list.hpp"
+#include "physics/boundaries.hpp"
 #include "physics/equations.hpp"
 #include "physics/integrator.hpp"
 #include "physics/kernel.hpp"
@@ -71,6 +72,7 @@ class Simulation {
   const physics::Particles<Dim>& particles() const { return p_; }
   const neighbour::VerletList<Dim>& neighbours() const { return neighbours_; }
   const physics::SmoothingLengthRule& smoothing_rule() const { return smoothing_rule_; }
+  const physics::Boundaries<Dim>& boundaries() const { return boundaries_; }
   double time() const { return time_; }
   long step() const { return step_; }
   double time_step() const { return physics::courant_time_step(p_, deck_.courant); }
@@ -85,6 +87,7 @@ class Simulation {
   neighbour::VerletList<Dim> neighbours_;
   physics::PairRates<Dim, Kernel, physics::MonaghanViscosity, Form, Symmetrisation> pair_rates_;
   physics::SmoothingLengthRule smoothing_rule_;
+  physics::Boundaries<Dim> boundaries_;
   physics::Leapfrog<Dim> integrator_;
   TimeShares shares_;
   double time_ = 0.0;

@@ -11,7 +11,7 @@ output::Frame frame_of(const physics::Particles<Dim>& p, double time, long step)
   output::Frame f;
   f.time = time;
   f.step = step;
-  f.n = p.size();
+  f.n = p.real();
   f.dim = Dim;
   f.positions = p.x.empty() ? nullptr : p.x[0].data();
   p.for_each_field([&f](const physics::FieldInfo& info, const auto& field) {

@@ -27,7 +27,8 @@ const Unit units[] = {
     {"bar", Quantity::pressure, 1e5},     {"kbar", Quantity::pressure, 1e8},
     {"Mbar", Quantity::pressure, 1e11},   {"J/kg", Quantity::specific_energy, 1.0},
     {"kJ/kg", Quantity::specific_energy, 1e3}, {"MJ/kg", Quantity::specific_energy, 1e6},
-    {"m/s2", Quantity::acceleration, 1.0},
+    {"m/s2", Quantity::acceleration, 1.0},  {"rad", Quantity::angle, 1.0},
+    {"deg", Quantity::angle, 3.14159265358979323846 / 180.0},
 };
 
 }  // namespace
@@ -42,6 +43,7 @@ const char* si_unit(Quantity q) {
     case Quantity::pressure: return "Pa";
     case Quantity::specific_energy: return "J/kg";
     case Quantity::acceleration: return "m/s2";
+    case Quantity::angle: return "rad";
   }
   return "?";
 }
@@ -56,6 +58,7 @@ const char* quantity_name(Quantity q) {
     case Quantity::pressure: return "pressure";
     case Quantity::specific_energy: return "specific energy";
     case Quantity::acceleration: return "acceleration";
+    case Quantity::angle: return "angle";
   }
   return "?";
 }

@@ -6,7 +6,7 @@
 
 namespace sph::driver {
 
-enum class Quantity { dimensionless, length, time, velocity, density, pressure, specific_energy, acceleration };
+enum class Quantity { dimensionless, length, time, velocity, density, pressure, specific_energy, acceleration, angle };
 
 const char* si_unit(Quantity q);
 const char* quantity_name(Quantity q);

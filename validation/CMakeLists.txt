@@ -3,6 +3,10 @@
 add_library(sph_validation STATIC
   exact_riemann.cpp
   profile_error.cpp
+  sedov.cpp
+  blast_measure.cpp
+  jet_measure.cpp
+  rt_measure.cpp
 )
 target_compile_features(sph_validation PUBLIC cxx_std_17)
 target_include_directories(sph_validation PUBLIC ${PROJECT_SOURCE_DIR})
@@ -11,9 +15,11 @@ if(BUILD_TESTING)
   add_executable(test_validation
     tests/main.cpp
     tests/test_exact_riemann.cpp
+    tests/test_sedov.cpp
+    tests/test_measures.cpp
   )
   target_link_libraries(test_validation PRIVATE sph_validation Catch2::Catch2)
-  catch_discover_tests(test_validation)
+  catch_discover_tests(test_validation PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()
 
 # ---------------------------------------------------------------------------
@@ -36,7 +42,7 @@ if(BUILD_TESTING)
   add_executable(test_sod tests/main.cpp tests/test_sod.cpp tests/test_sod_runs.cpp tests/test_transition_width.cpp)
   target_link_libraries(test_sod PRIVATE sph_sod Catch2::Catch2)
   target_compile_definitions(test_sod PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(test_sod WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  catch_discover_tests(test_sod WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()
 
 # Opt-in validation reports (not part of ctest): cmake --build build --target validation

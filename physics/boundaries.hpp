@@ -1,0 +1,178 @@
+#pragma once
+// Boundaries by image (ghost) particles, and the body force.
+//
+// A rigid free-slip wall - a straight line (plane) of any orientation, or a
+// circle enclosing the fluid - acts as a symmetry plane: every real particle
+// within the interaction layer of the wall gets a mirror image that carries
+// its state with the velocity reflected (normal component reversed), as in
+// Libersky et al. (1993) (shared/reference §9). A periodic axis copies the
+// particles within the layer of one end to beyond the other. Images are
+// appended after the real particles (Particles::ghosts): they take part in
+// neighbour search and every pair term, add nothing to the totals and are
+// never written. Since an image's reaction is discarded, a wall changes only
+// the momentum normal to it; periodic images carry no net force.
+//
+// With gravity, a mirror image is placed deeper in the hydrostatic column than
+// its source, so it gets the hydrostatic pressure of where it is:
+// P_image = P_source + rho_source g . (x_image - x_source). Otherwise a wall
+// would not hold up a resting fluid.
+//
+// Image set and neighbour list are made together: images are chosen for the
+// layer cutoff + skin at each neighbour-list build and then follow their
+// sources, which keeps the Verlet exactness rule (neighbour/verlet_list.hpp)
+// valid for real-image pairs too.
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "physics/particles.hpp"
+
+namespace sph::physics {
+
+template <int Dim>
+struct Boundaries {
+  using Vec = typename Particles<Dim>::Vec;
+
+  struct Plane {
+    Vec point;   ///< a point of the wall
+    Vec normal;  ///< unit normal pointing into the fluid
+  };
+  struct Circle {
+    Vec centre;
+    double radius;  ///< the fluid is inside
+  };
+  struct Periodic {
+    int axis;
+    double lower, upper;
+  };
+
+  std::vector<Plane> planes;
+  std::vector<Circle> circles;
+  std::vector<Periodic> periodic;
+  Vec gravity = Vec::Zero();  ///< constant body force per unit mass [m/s^2]
+
+  bool has_images() const { return !planes.empty() || !circles.empty() || !periodic.empty(); }
+
+  /// One image: its source and the chain of maps that makes it (at most one
+  /// periodic shift per axis, then at most one wall reflection).
+  struct Image {
+    std::uint32_t source;
+    std::int8_t shift[3];  ///< -1, 0, +1 periods along each periodic axis (index into `periodic`)
+    std::int16_t wall;     ///< -1 none; [0, planes) plane; [planes, planes + circles) circle
+  };
+
+  /// Choose the images of the real particles within `layer` of a boundary and
+  /// append them (replacing any previous ones); then fill their state.
+  void make_images(Particles<Dim>& p, double layer) {
+    drop_images(p);
+    images_.clear();
+    const std::size_t n = p.real();
+    // periodic copies: each axis doubles the candidates near its ends
+    std::vector<Image> candidates;
+    for (std::size_t i = 0; i < n; ++i) candidates.push_back(Image{static_cast<std::uint32_t>(i), {0, 0, 0}, -1});
+    for (std::size_t a = 0; a < periodic.size(); ++a) {
+      const Periodic& pa = periodic[a];
+      const std::size_t current = candidates.size();
+      for (std::size_t c = 0; c < current; ++c) {
+        const double xa = position(p, candidates[c])[pa.axis];
+        for (int s : {+1, -1}) {
+          const bool near = s > 0 ? xa - pa.lower < layer : pa.upper - xa < layer;
+          if (!near) continue;
+          Image im = candidates[c];
+          im.shift[a] = static_cast<std::int8_t>(s);
+          candidates.push_back(im);
+          images_.push_back(im);
+        }
+      }
+    }
+    // wall reflections of the real particles and of their periodic copies
+    const std::size_t with_copies = candidates.size();
+    for (std::size_t c = 0; c < with_copies; ++c) {
+      const Vec x = position(p, candidates[c]);
+      for (std::size_t w = 0; w < planes.size() + circles.size(); ++w) {
+        const double d = distance_to_wall(x, w);
+        if (d < 0.0 || d >= layer) continue;  // outside the fluid, or far
+        Image im = candidates[c];
+        im.wall = static_cast<std::int16_t>(w);
+        images_.push_back(im);
+      }
+    }
+    p.resize(n + images_.size());
+    p.ghosts = images_.size();
+    update_images(p);
+  }
+
+  /// Refresh every image from its source (position, velocity, state).
+  void update_images(Particles<Dim>& p) const {
+    const std::size_t n = p.real();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < images_.size(); ++k) {
+      const Image& im = images_[k];
+      const std::size_t g = n + k, s = im.source;
+      Vec x = position(p, im), v = p.v[s];
+      if (im.wall >= 0) reflect(im.wall, x, v);
+      p.x[g] = x;
+      p.v[g] = v;
+      p.rho[g] = p.rho[s];
+      p.e[g] = p.e[s];
+      p.h[g] = p.h[s];
+      p.m[g] = p.m[s];
+      p.material[g] = p.material[s];
+      p.id[g] = -1 - p.id[s];
+      p.sound_speed[g] = p.sound_speed[s];
+      p.pressure[g] = p.pressure[s] + (im.wall >= 0 ? p.rho[s] * gravity.dot(x - p.x[s]) : 0.0);
+    }
+  }
+
+  void drop_images(Particles<Dim>& p) const {
+    p.resize(p.real());
+    p.ghosts = 0;
+  }
+
+  /// Add the body force to the accelerations of the real particles.
+  void add_body_force(Particles<Dim>& p) const {
+    if (gravity.squaredNorm() == 0.0) return;
+    const std::size_t n = p.real();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) p.dv_dt[i] += gravity;
+  }
+
+  std::size_t images() const { return images_.size(); }
+
+  /// Signed distance of x from wall w, positive inside the fluid.
+  double distance_to_wall(const Vec& x, std::size_t w) const {
+    if (w < planes.size()) return (x - planes[w].point).dot(planes[w].normal);
+    const Circle& c = circles[w - planes.size()];
+    return c.radius - (x - c.centre).norm();
+  }
+
+ private:
+  /// Position of a source shifted by the image's periodic shifts.
+  Vec position(const Particles<Dim>& p, const Image& im) const {
+    Vec x = p.x[im.source];
+    for (std::size_t a = 0; a < periodic.size(); ++a)
+      x[periodic[a].axis] += im.shift[a] * (periodic[a].upper - periodic[a].lower);
+    return x;
+  }
+
+  /// Mirror x across wall w and reflect the normal component of v.
+  void reflect(std::size_t w, Vec& x, Vec& v) const {
+    if (w < planes.size()) {
+      const Plane& pl = planes[w];
+      const double d = (x - pl.point).dot(pl.normal);
+      x -= 2.0 * d * pl.normal;
+      v -= 2.0 * v.dot(pl.normal) * pl.normal;
+      return;
+    }
+    const Circle& c = circles[w - planes.size()];
+    const Vec r = x - c.centre;
+    const double len = r.norm();
+    const Vec radial = r / len;
+    x = c.centre + (2.0 * c.radius - len) * radial;  // r' = 2R - r along the same ray
+    v -= 2.0 * v.dot(radial) * radial;               // v_r' = -v_r
+  }
+
+  std::vector<Image> images_;
+};
+
+}  // namespace sph::physics

@@ -1,0 +1,71 @@
+#pragma once
+// Figures of merit for the explosion in a gas disk (notes §2): a Sedov-type
+// cylindrical blast centred on the origin, measured on a 2D particle snapshot.
+//
+// All functions are pure: they take plain per-particle arrays (equal lengths,
+// otherwise std::invalid_argument) and know nothing about the engine.
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace sph::validation {
+
+/// Azimuthally averaged profile. Bin b covers [b, b+1) * r_max / bins; r[b] is
+/// the bin centre. rho[b] and u_r[b] are plain (unweighted) particle means over
+/// the particles in the bin; an empty bin has count 0 and rho = u_r = 0.
+struct RadialProfile {
+  std::vector<double> r, rho, u_r;
+  std::vector<std::size_t> count;
+};
+
+/// Radial profile about (0,0) of density and radial velocity
+/// u_r = (x vx + y vy) / r (u_r = 0 for a particle exactly at the centre).
+/// Particles with r >= r_max are ignored. Throws std::invalid_argument for
+/// bins < 1, r_max <= 0 or mismatched array sizes.
+RadialProfile radial_profile(const std::vector<double>& x, const std::vector<double>& y,
+                             const std::vector<double>& rho, const std::vector<double>& vx,
+                             const std::vector<double>& vy, double r_max, int bins);
+
+/// Shock radius statistics over angular sectors.
+///   mean, min, max  over the sectors that contain particles,
+///   spread     = (max - min) / mean,
+///   rms_spread = sqrt(mean over sectors of (R_s - mean)^2) / mean,
+///   sectors    = number of sectors that contained particles (and so entered
+///                the statistics); may be less than requested.
+struct ShockRadius {
+  double mean = 0, min = 0, max = 0, spread = 0, rms_spread = 0;
+  int sectors = 0;
+};
+
+/// Per-sector radius of the density maximum (particle-based estimate).
+/// Sector s covers polar angles atan2(y, x) in [-pi + s*2pi/S, -pi + (s+1)*2pi/S).
+/// Only particles with r < r_max are used. In each sector, with rho_max the
+/// largest particle density there, the shock radius is the density-weighted
+/// mean radius of the particles with rho >= 0.9 rho_max:
+///     R_s = sum(rho_i r_i) / sum(rho_i)   over those particles.
+/// For a peak symmetric in r this is the peak position; it is insensitive to
+/// the bin placement that a radial histogram would add. Sectors without
+/// particles give NaN. Throws std::invalid_argument for sectors < 1, r_max <= 0
+/// or mismatched sizes.
+std::vector<double> shock_radii_per_sector(const std::vector<double>& x, const std::vector<double>& y,
+                                           const std::vector<double>& rho, int sectors, double r_max);
+
+/// Statistics of shock_radii_per_sector() over the non-empty sectors. Throws
+/// std::invalid_argument if no sector contains a particle.
+ShockRadius shock_radius_by_angle(const std::vector<double>& x, const std::vector<double>& y,
+                                  const std::vector<double>& rho, int sectors, double r_max);
+
+/// L1 density error of a radial profile against an exact profile:
+///   mean over the bins with count > 0 and centre r in [r_lo, r_hi] of
+///   |rho_bin - exact(r_centre)|   (the exact profile is point-sampled at the
+///   bin centre; every used bin has weight 1).
+/// Throws std::invalid_argument if no bin qualifies.
+double profile_l1(const RadialProfile& p, std::function<double(double)> exact, double r_lo, double r_hi);
+
+/// profile_l1() divided by the exact peak max |exact(r_centre)| over the same
+/// bins (the splash-style normalisation). Throws as profile_l1, and if that
+/// peak is zero.
+double profile_l1_relative(const RadialProfile& p, std::function<double(double)> exact, double r_lo,
+                           double r_hi);
+
+}  // namespace sph::validation
