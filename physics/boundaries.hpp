@@ -137,6 +137,22 @@ struct Boundaries {
     for (std::size_t i = 0; i < n; ++i) p.dv_dt[i] += gravity;
   }
 
+  /// A real particle that has crossed a rigid wall in the last step (the
+  /// image force, proportional to grad W, vanishes as a particle nears its own
+  /// image) is put back by specular reflection: position mirrored into the
+  /// fluid, normal velocity reversed. Energy-conserving, and like the images
+  /// it changes only the momentum normal to the wall. Returns how many.
+  std::size_t enforce_walls(Particles<Dim>& p) const {
+    std::size_t reflected = 0;
+    for (std::size_t i = 0; i < p.real(); ++i)
+      for (std::size_t w = 0; w < planes.size() + circles.size(); ++w)
+        if (distance_to_wall(p.x[i], w) < 0.0) {
+          reflect(w, p.x[i], p.v[i]);
+          ++reflected;
+        }
+    return reflected;
+  }
+
   std::size_t images() const { return images_.size(); }
 
   /// Signed distance of x from wall w, positive inside the fluid.

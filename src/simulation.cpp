@@ -97,6 +97,7 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::advance(double dt) {
   const double t0 = omp_get_wtime();
   double inside = shares_.neighbour + shares_.pair + shares_.integrate;
   integrator_.step(p_, dt, [this](physics::Particles<Dim>&) { evaluate(); });
+  wall_reflections_ += boundaries_.enforce_walls(p_);
   std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), Kernel::support); }, smoothing_rule_);
   physics::update_eos(p_, eos_);
   time_ += dt;
@@ -200,6 +201,8 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   summary.set("neighbour_builds", static_cast<long>(result.neighbour_builds));
   summary.set("pairs", static_cast<long>(result.pairs));
   summary.set("snapshots", static_cast<long>(result.snapshots.size()));
+  summary.set("boundary_images", static_cast<long>(p_.ghosts));
+  summary.set("wall_reflections", static_cast<long>(wall_reflections_));
   output::JsonObject shares;
   shares.set("neighbour", shares_.neighbour);
   shares.set("pair", shares_.pair);

@@ -65,6 +65,10 @@ class Simulation {
   void evaluate();
   /// One cycle of length dt.
   void advance(double dt);
+  /// Advance with Courant steps, the last one clipped, until time() == t.
+  void advance_to(double t) {
+    while (time_ < t * (1.0 - 1e-14)) advance(std::min(time_step(), t - time_));
+  }
   /// Run to deck.end_time (or max_steps), writing output as the deck says.
   RunResult<Dim> run(const RunOptions& options);
 
@@ -73,6 +77,7 @@ class Simulation {
   const neighbour::VerletList<Dim>& neighbours() const { return neighbours_; }
   const physics::SmoothingLengthRule& smoothing_rule() const { return smoothing_rule_; }
   const physics::Boundaries<Dim>& boundaries() const { return boundaries_; }
+  std::size_t wall_reflections() const { return wall_reflections_; }
   double time() const { return time_; }
   long step() const { return step_; }
   double time_step() const { return physics::courant_time_step(p_, deck_.courant); }
@@ -90,6 +95,7 @@ class Simulation {
   physics::Boundaries<Dim> boundaries_;
   physics::Leapfrog<Dim> integrator_;
   TimeShares shares_;
+  std::size_t wall_reflections_ = 0;  ///< particles put back across a wall (boundaries.hpp)
   double time_ = 0.0;
   long step_ = 0;
 };

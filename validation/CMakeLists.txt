@@ -38,8 +38,22 @@ add_executable(sod_report sod_report.cpp)
 target_link_libraries(sod_report PRIVATE sph_sod CLI11::CLI11)
 target_compile_definitions(sod_report PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The 2D fluid cases (issue 4): measurements over whole runs, their reports.
+add_library(sph_cases STATIC case_run.cpp jet_case.cpp explosion_case.cpp)
+target_link_libraries(sph_cases PUBLIC sph_validation sph_driver)
+target_compile_definitions(sph_cases PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(report jet_report explosion_report)
+  add_executable(${report} ${report}.cpp)
+  target_link_libraries(${report} PRIVATE sph_cases CLI11::CLI11)
+  target_compile_definitions(${report} PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+
 if(BUILD_TESTING)
   add_executable(test_sod tests/main.cpp tests/test_sod.cpp tests/test_sod_runs.cpp tests/test_transition_width.cpp)
+  add_executable(test_fluid_cases tests/main.cpp tests/test_fluid_cases.cpp)
+  target_link_libraries(test_fluid_cases PRIVATE sph_cases Catch2::Catch2)
+  target_compile_definitions(test_fluid_cases PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(test_fluid_cases WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
   target_link_libraries(test_sod PRIVATE sph_sod Catch2::Catch2)
   target_compile_definitions(test_sod PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_sod WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
@@ -49,7 +63,10 @@ endif()
 add_custom_target(validation
   COMMAND sod_validation ${PROJECT_SOURCE_DIR}/cases/sod.toml --out ${PROJECT_SOURCE_DIR}/reports/sod --threads 2
   COMMAND sod_report --out ${PROJECT_SOURCE_DIR}/reports/sod_runs --threads 2
+  COMMAND jet_report --out ${PROJECT_SOURCE_DIR}/reports/jet --threads 2
+  COMMAND explosion_report --out ${PROJECT_SOURCE_DIR}/reports/explosion --threads 2
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  DEPENDS sod_validation sod_report
-  COMMENT "Sod shock tube reports in reports/sod and reports/sod_runs"
+  DEPENDS sod_validation sod_report jet_report explosion_report
+  COMMENT "Validation reports in reports/ (sod, sod_runs, jet, explosion)"
   USES_TERMINAL)
+

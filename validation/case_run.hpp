@@ -1,0 +1,34 @@
+#pragma once
+// Shared plumbing of the 2D case reports: the real particles as plain arrays,
+// and the command line every report takes.
+#include <string>
+#include <vector>
+
+#include "physics/particles.hpp"
+
+namespace sph::validation {
+
+struct Arrays2D {
+  std::vector<double> x, y, vx, vy, rho, p, m;
+  std::vector<std::int64_t> material;
+};
+
+inline Arrays2D arrays_of(const physics::Particles<2>& p) {
+  Arrays2D a;
+  for (std::size_t i = 0; i < p.real(); ++i) {
+    a.x.push_back(p.x[i][0]);
+    a.y.push_back(p.x[i][1]);
+    a.vx.push_back(p.v[i][0]);
+    a.vy.push_back(p.v[i][1]);
+    a.rho.push_back(p.rho[i]);
+    a.p.push_back(p.pressure[i]);
+    a.m.push_back(p.m[i]);
+    a.material.push_back(p.material[i]);
+  }
+  return a;
+}
+
+/// Run a plotting script under Debian's python (python3-matplotlib); throws on failure.
+void run_plot(const std::string& script, const std::string& arguments);
+
+}  // namespace sph::validation
