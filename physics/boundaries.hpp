@@ -67,6 +67,13 @@ struct Boundaries {
     drop_images(p);
     images_.clear();
     const std::size_t n = p.real();
+    // Real particles that left a periodic range re-enter at the other end;
+    // done only here, where the neighbour list is rebuilt, so a jump of one
+    // period never breaks the Verlet displacement rule.
+    for (const Periodic& pa : periodic) {
+      const double period = pa.upper - pa.lower;
+      for (std::size_t i = 0; i < n; ++i) p.x[i][pa.axis] -= period * std::floor((p.x[i][pa.axis] - pa.lower) / period);
+    }
     // periodic copies: each axis doubles the candidates near its ends
     std::vector<Image> candidates;
     for (std::size_t i = 0; i < n; ++i) candidates.push_back(Image{static_cast<std::uint32_t>(i), {0, 0, 0}, -1});
