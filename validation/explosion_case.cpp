@@ -68,6 +68,7 @@ BlastHistory measure_blast(const driver::Deck& deck, const std::vector<double>& 
     std::vector<double> all = times;
     all.insert(all.end(), picture_times.begin(), picture_times.end());
     std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
     for (double t : all) {
       sim.advance_to(t);
       const auto a = arrays_of(sim.particles());

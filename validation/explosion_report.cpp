@@ -35,7 +35,6 @@ int main(int argc, char** argv) {
     std::vector<double> pictures;
     for (double t : {0.202e-3, 1.623e-3, 3.255e-3})
       if (t <= deck.end_time * (1 + 1e-12)) pictures.push_back(t);
-    pictures.erase(pictures.begin());  // 0.202e-3 is also a measurement time: written below
     const auto h = measure_blast(deck, times, pictures, out);
     const SedovSolution sedov(2, h.gamma, h.energy, 1.0);
     std::ofstream md(fs::path(out) / "report.md");

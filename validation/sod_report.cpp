@@ -38,9 +38,9 @@ int main(int argc, char** argv) {
           "exact states on either side, walking from the undisturbed side (validation/transition_width.hpp); "
           "'particles' counts the particles inside that interval. Paper: shock over 6-8 particles, contact "
           "over 14-16.\n\n"
-       << "| run | deck | shock width (particles) | shock width (x) | contact width (particles) | contact width (x) "
-          "| L1 rho | L1 u | L1 P | L1 e | energy change | h min/max at t |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       << "| run | deck | shock width (particles) | paper | shock width (x) | contact width (particles) | paper "
+          "| contact width (x) | L1 rho | L1 u | L1 P | L1 e | energy change | h min/max at t |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::string plot = "/usr/bin/python3 \"" SPH_SOURCE_DIR "/validation/plot_sod.py\" \"" +
                        (fs::path(out) / "sod_runs.png").string() + "\" --title \"Sod shock tube, four runs\"";
     bool exact_written = false;
@@ -67,15 +67,20 @@ int main(int argc, char** argv) {
         return w.found ? std::to_string(w.particles) : std::string("not found");
       };
       std::snprintf(row, sizeof row,
-                    "| %s | `%s%s` | %s | %.4f | %s | %.4f | %.3e | %.3e | %.3e | %.3e | %.1e | %.4g / %.4g |\n",
-                    v.label.c_str(), v.deck.c_str(), v.overrides.empty() ? "" : " --set ...", count(r.shock).c_str(), r.shock.width,
-                    count(r.contact).c_str(), r.contact.width, r.errors.rho, r.errors.u, r.errors.p, r.errors.e,
+                    "| %s | `%s%s` | %s | %s | %.4f | %s | %s | %.4f | %.3e | %.3e | %.3e | %.3e | %.1e | %.4g / %.4g |\n",
+                    v.label.c_str(), v.deck.c_str(), v.overrides.empty() ? "" : " --set ...", count(r.shock).c_str(),
+                    v.in_paper ? "6-8" : "-", r.shock.width, count(r.contact).c_str(), v.in_paper ? "14-16" : "-",
+                    r.contact.width, r.errors.rho, r.errors.u, r.errors.p, r.errors.e,
                     (r.energy_end - r.energy_start) / r.energy_start, h_min, h_max);
       md << row;
       std::printf("%-50s shock %3zu particles, contact %3zu particles, L1 rho %.3e u %.3e P %.3e\n", v.label.c_str(),
                   r.shock.particles, r.contact.particles, r.errors.rho, r.errors.u, r.errors.p);
     }
-    md << "\nOverrides: Benz and Steinmetz-Muller runs set `numerics.smoothing_length_rule`; the sensitivity run "
+    md << "\nThe shock widths fall in or next to the paper's 6-8 particles. The contact's 10-90 % density rise "
+          "is narrower here (3-6 particles) than the paper's 14-16; the paper does not say how it measured, and "
+          "the SPH contact carries a density spike/dip (the start-up 'blip', visible in the plot) that a width "
+          "including the disturbed region would count.\n"
+       << "\nOverrides: Benz and Steinmetz-Muller runs set `numerics.smoothing_length_rule`; the sensitivity run "
           "gives each block of the equal-mass deck h = 2 x its own spacing instead of one h for both.\n\n"
        << "![velocity, pressure and density against the exact solution](sod_runs.png)\n";
     md.close();
