@@ -40,7 +40,7 @@ target_compile_definitions(sod_report PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_D
 
 # The 2D fluid cases (issue 4): measurements over whole runs, their reports.
 add_library(sph_cases STATIC case_run.cpp jet_case.cpp explosion_case.cpp)
-target_link_libraries(sph_cases PUBLIC sph_validation sph_driver)
+target_link_libraries(sph_cases PUBLIC sph_validation sph_driver PRIVATE CLI11::CLI11)
 target_compile_definitions(sph_cases PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(report jet_report explosion_report)
   add_executable(${report} ${report}.cpp)

@@ -1,10 +1,13 @@
 #pragma once
 // Shared plumbing of the 2D case reports: the real particles as plain arrays,
 // and the command line every report takes.
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "physics/particles.hpp"
+#include "src/deck.hpp"
 
 namespace sph::validation {
 
@@ -27,6 +30,20 @@ inline Arrays2D arrays_of(const physics::Particles<2>& p) {
   }
   return a;
 }
+
+/// The command line every case report takes:
+///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...]
+/// It loads the deck, sets the thread count and creates DIR.
+struct ReportSetup {
+  driver::Deck deck;
+  std::filesystem::path out;
+};
+
+/// Parse argv; on --help or a bad command line returns the exit code to
+/// leave main with in `exit_code` and no setup.
+std::optional<ReportSetup> report_setup(int argc, char** argv, const std::string& description,
+                                        const std::string& default_deck, const std::string& default_out,
+                                        int& exit_code);
 
 /// Run a plotting script under Debian's python (python3-matplotlib); throws on failure.
 void run_plot(const std::string& script, const std::string& arguments);

@@ -10,27 +10,18 @@
 #include <fstream>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
 #include "validation/case_run.hpp"
 #include "validation/explosion_case.hpp"
 
 int main(int argc, char** argv) {
   using namespace sph::validation;
-  CLI::App app{"Explosion in a gas disk against the cylindrical Sedov-Taylor solution"};
-  std::string deck_file = SPH_SOURCE_DIR "/cases/explosion.toml", out = "reports/explosion";
-  int threads = 2;
-  std::vector<std::string> overrides;
-  app.add_option("deck", deck_file, "deck (default cases/explosion.toml)");
-  app.add_option("--out,-o", out, "report folder");
-  app.add_option("--threads,-t", threads, "OpenMP threads")->check(CLI::PositiveNumber);
-  app.add_option("--set,-s", overrides, "override deck values")->take_all();
-  CLI11_PARSE(app, argc, argv);
   try {
     namespace fs = std::filesystem;
-    omp_set_num_threads(threads);
-    fs::create_directories(out);
-    const auto deck = sph::driver::load_deck(deck_file, overrides);
+    int exit_code = 0;
+    const auto setup = report_setup(argc, argv, "Explosion in a gas disk against the cylindrical Sedov-Taylor solution", "explosion.toml", "reports/explosion", exit_code);
+    if (!setup) return exit_code;
+    const auto& deck = setup->deck;
+    const std::string out = setup->out.string();
     const std::vector<double> times{0.202e-3, 0.4e-3, 0.6e-3, 0.8e-3, 1.0e-3, 1.2e-3, 1.4e-3};
     std::vector<double> pictures;
     for (double t : {0.202e-3, 1.623e-3, 3.255e-3})

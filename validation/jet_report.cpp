@@ -18,8 +18,6 @@
 #include <fstream>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
 #include "src/run.hpp"
 #include "validation/case_run.hpp"
 #include "validation/jet_case.hpp"
@@ -27,20 +25,13 @@
 
 int main(int argc, char** argv) {
   using namespace sph::validation;
-  CLI::App app{"Cumulative jet report (Buruchenko 2002 Figs. 3-4)"};
-  std::string deck_file = SPH_SOURCE_DIR "/cases/jet.toml", out = "reports/jet";
-  int threads = 2;
-  std::vector<std::string> overrides;
-  app.add_option("deck", deck_file, "deck (default cases/jet.toml)");
-  app.add_option("--out,-o", out, "report folder");
-  app.add_option("--threads,-t", threads, "OpenMP threads")->check(CLI::PositiveNumber);
-  app.add_option("--set,-s", overrides, "override deck values")->take_all();
-  CLI11_PARSE(app, argc, argv);
   try {
     namespace fs = std::filesystem;
-    omp_set_num_threads(threads);
-    fs::create_directories(out);
-    const auto deck = sph::driver::load_deck(deck_file, overrides);
+    int exit_code = 0;
+    const auto setup = report_setup(argc, argv, "Cumulative jet report (Buruchenko 2002 Figs. 3-4)", "jet.toml", "reports/jet", exit_code);
+    if (!setup) return exit_code;
+    const auto& deck = setup->deck;
+    const std::string out = setup->out.string();
     const auto h = measure_jet(deck, 0.1e-6, out);
     const fs::path csv = fs::path(out) / "jet_velocity.csv";
     std::ofstream c(csv);
