@@ -1,9 +1,10 @@
 #pragma once
 // Half pair list in CSR form, the contract between the neighbour finder and the
 // pair loops. Each unordered pair {i, j} appears exactly once, as (i, j) with
-// i < j, in row i; rows are in ascending i and partners ascending within a row,
-// so the list (and every sum taken over it in order) does not depend on the
-// number of threads that built it.
+// i < j, in row i; rows are in ascending i, partners within a row in an order
+// fixed by the builder (the kd-tree's traversal order, or ascending j for the
+// brute-force oracle), so the list (and every sum taken over it in order) does
+// not depend on the number of threads that built it.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

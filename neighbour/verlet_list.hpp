@@ -63,6 +63,8 @@ class VerletList {
   std::vector<double> x_built_;
   KdTree<Dim> tree_;
   HalfPairList list_;
+  std::vector<std::vector<Index>> partners_;                   ///< per-thread rows being built
+  std::vector<std::vector<std::pair<Index, double>>> found_;   ///< per-thread query results
 };
 
 template <int Dim>
@@ -109,21 +111,27 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   const int threads = omp_get_max_threads();
   // Static schedule hands each thread one contiguous block of rows, in thread
   // order, so concatenating the per-thread buffers gives rows in ascending i.
-  std::vector<std::vector<Index>> partners(threads);
+  // Per-thread buffers live across builds: regrowing them every build costs
+  // page faults that serialise the threads.
+  if (partners_.size() != static_cast<std::size_t>(threads)) {
+    partners_.assign(threads, {});
+    found_.assign(threads, {});
+  }
+  auto& partners = partners_;
 #pragma omp parallel num_threads(threads)
   {
     auto& mine = partners[omp_get_thread_num()];
-    std::vector<std::pair<Index, double>> found;
-    std::vector<Index> row;
+    mine.clear();
+    auto& found = found_[omp_get_thread_num()];
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       tree_.within(&x_built_[Dim * i], radius_sq, found);
-      row.clear();
+      // Partners in the tree's traversal order: that order depends only on the
+      // tree and the query point, never on the thread count, so no sort.
+      std::size_t count = 0;
       for (const auto& [j, r2] : found)
-        if (j > i) row.push_back(j);
-      std::sort(row.begin(), row.end());
-      list_.row_begin[i + 1] = row.size();
-      mine.insert(mine.end(), row.begin(), row.end());
+        if (j > i) mine.push_back(j), ++count;
+      list_.row_begin[i + 1] = count;
     }
   }
   for (std::size_t i = 0; i < n; ++i) list_.row_begin[i + 1] += list_.row_begin[i];

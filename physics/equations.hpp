@@ -24,6 +24,8 @@
 // order, from the transposed list. No two threads write one location, and every
 // sum is taken in an order fixed by the pair list alone, so the rates are
 // bitwise the same for any thread count.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -75,6 +77,8 @@ class PairRates {
     double b, c, d;
   };
   std::vector<Slot> slots_;
+  // per-particle factors hoisted out of the pair loop (images included)
+  std::vector<double> own_, partner_, volume_;
 };
 
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
@@ -85,16 +89,27 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   const auto* row_begin = pairs.row_begin.data();
   const auto* partner = pairs.partner.data();
 
+  const std::size_t all = p.size();
+  own_.resize(all);
+  partner_.resize(all);
+  volume_.resize(all);
 #pragma omp parallel
   {
+    // Phase 0: per-particle factors, so the pair loop has no divisions by them.
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < all; ++k) {
+      own_[k] = Form::own(p.pressure[k], p.rho[k]);
+      partner_[k] = Form::partner(p.rho[k]);
+      volume_[k] = p.m[k] / p.rho[k];
+    }
     // Phase 1: rows.
 #pragma omp for schedule(dynamic, 64)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec xi = p.x[i], vi = p.v[i];
       const double rho_i = p.rho[i], hi = p.h[i], ci = p.sound_speed[i], mi = p.m[i];
-      const double own_i = Form::own(p.pressure[i], rho_i);
-      const double partner_i = Form::partner(rho_i);
-      const double mi_over_rho_i = mi / rho_i;
+      const double own_i = own_[i];
+      const double partner_i = partner_[i];
+      const double mi_over_rho_i = volume_[i];
       Vec dv = Vec::Zero();
       double drho = 0.0, de = 0.0;
       for (std::size_t s = row_begin[i]; s < row_begin[i + 1]; ++s) {
@@ -102,20 +117,25 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
         const Vec x_ij = xi - p.x[j];
         const Vec v_ij = vi - p.v[j];
         const double r2 = x_ij.squaredNorm();
-        const double r = std::sqrt(r2);
         const double hj = p.h[j];
+        const double reach = Kernel::support * std::max(hi, hj);
+        Slot& slot = slots_[s];
+        if (r2 >= reach * reach) {  // a skin pair of the Verlet list: no interaction
+          slot = Slot{Vec::Zero(), 0.0, 0.0, 0.0};
+          continue;
+        }
+        const double r = std::sqrt(r2);
         const double h_ij = 0.5 * (hi + hj);
         const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj) * x_ij;  // grad_i W_ij
         const double rho_j = p.rho[j], mj = p.m[j];
-        const double pressure_i = own_i * Form::partner(rho_j);  // P_i/rho_i^2 in (4), (5)
-        const double pressure_j = Form::own(p.pressure[j], rho_j) * partner_i;
+        const double pressure_i = own_i * partner_[j];  // P_i/rho_i^2 in (4), (5)
+        const double pressure_j = own_[j] * partner_i;
         const double Pi_ij = viscosity(v_ij.dot(x_ij), r2, h_ij, ci + p.sound_speed[j], rho_i + rho_j);
         const double sym = pressure_i + pressure_j + Pi_ij;
         const double vgrad = v_ij.dot(grad_W);  // v_ij . grad_i W_ij = v_ji . grad_j W_ji
         dv -= (mj * sym) * grad_W;                // eq. (4), i side
-        drho += (mj / rho_j) * vgrad;             // eq. (3), i side
+        drho += volume_[j] * vgrad;               // eq. (3), i side
         de += mj * (pressure_i + 0.5 * Pi_ij) * vgrad;  // eq. (5), i side
-        Slot& slot = slots_[s];
         slot.a = (mi * sym) * grad_W;             // eq. (4), j side
         slot.b = mi_over_rho_i * vgrad;           // eq. (3), j side
         slot.c = mi * partner_i * vgrad;          // eq. (5), j side: own_j m_i partner_i v.gradW
@@ -142,7 +162,7 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       const double rho_j = p.rho[j];
       p.dv_dt[j] += dv;
       p.drho_dt[j] = rho_j * (p.drho_dt[j] + b);
-      p.de_dt[j] += Form::own(p.pressure[j], rho_j) * c + d;
+      p.de_dt[j] += own_[j] * c + d;
     }
   }
 }

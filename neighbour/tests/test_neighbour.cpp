@@ -1,6 +1,7 @@
 // The kd-tree / Verlet list against the brute-force oracle.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <utility>
@@ -35,11 +36,20 @@ void check_equal_to_brute_force(std::size_t n, double radius) {
   VerletList<Dim> list(0.0);
   list.rebuild(x.data(), n, radius);
   const auto oracle = brute_force_pairs<Dim>(x.data(), n, radius);
-  REQUIRE(list.pairs().pairs() == oracle.pairs());
-  REQUIRE(list.pairs().row_begin == oracle.row_begin);
-  REQUIRE(list.pairs().partner == oracle.partner);
-  REQUIRE(list.pairs().col_slot == oracle.col_slot);
-  REQUIRE(list.pairs().col_owner == oracle.col_owner);
+  const auto& l = list.pairs();
+  REQUIRE(l.pairs() == oracle.pairs());
+  REQUIRE(l.row_begin == oracle.row_begin);
+  // same partners per row (the kd-tree lists them in its traversal order)
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::uint32_t> a(l.partner.begin() + l.row_begin[i], l.partner.begin() + l.row_begin[i + 1]);
+    std::vector<std::uint32_t> b(oracle.partner.begin() + oracle.row_begin[i], oracle.partner.begin() + oracle.row_begin[i + 1]);
+    std::sort(a.begin(), a.end());
+    REQUIRE(a == b);
+  }
+  // the transpose lists, for each particle, exactly the slots naming it
+  REQUIRE(l.col_begin == oracle.col_begin);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t k = l.col_begin[j]; k < l.col_begin[j + 1]; ++k) REQUIRE(l.partner[l.col_slot[k]] == j);
 }
 
 }  // namespace
