@@ -34,11 +34,9 @@ class VerletList {
   /// Make the list complete for pairs closer than `cutoff` among the n points
   /// `x` (Dim interleaved doubles each). Returns true when it was rebuilt.
   bool update(const double* x, std::size_t n, double cutoff) {
-    if (n != built_n_ || !still_valid(x, n, cutoff)) {
-      rebuild(x, n, cutoff);
-      return true;
-    }
-    return false;
+    if (valid_for(x, n, cutoff)) return false;
+    rebuild(x, n, cutoff);
+    return true;
   }
 
   /// Whether the current list is complete for `cutoff` at positions `x`.

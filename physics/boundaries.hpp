@@ -66,6 +66,7 @@ struct Boundaries {
   void make_images(Particles<Dim>& p, double layer) {
     drop_images(p);
     images_.clear();
+    if (!has_images()) return;
     const std::size_t n = p.real();
     // Real particles that left a periodic range re-enter at the other end;
     // done only here, where the neighbour list is rebuilt, so a jump of one

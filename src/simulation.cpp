@@ -72,15 +72,12 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   physics::update_eos(p_, eos_);
   const double t1 = omp_get_wtime();
   const double cutoff = interaction_radius();
-  if (boundaries_.has_images()) {
-    // Images follow their sources; a new image set comes with each list build.
-    boundaries_.update_images(p_);
-    if (p_.ghosts == 0 || !neighbours_.valid_for(p_.x[0].data(), p_.size(), cutoff)) {
-      boundaries_.make_images(p_, cutoff + neighbours_.skin());
-      neighbours_.rebuild(p_.x[0].data(), p_.size(), cutoff);
-    }
-  } else {
-    neighbours_.update(p_.x[0].data(), p_.size(), cutoff);
+  // Images follow their sources; a new image set comes with each list build
+  // (the first build included: the list starts invalid).
+  boundaries_.update_images(p_);
+  if (!neighbours_.valid_for(p_.x[0].data(), p_.size(), cutoff)) {
+    boundaries_.make_images(p_, cutoff + neighbours_.skin());
+    neighbours_.rebuild(p_.x[0].data(), p_.size(), cutoff);
   }
   const double t2 = omp_get_wtime();
   pair_rates_.compute(p_, neighbours_.pairs(), deck_.viscosity);

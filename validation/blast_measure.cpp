@@ -107,9 +107,7 @@ std::vector<double> shock_radii_per_sector(const std::vector<double>& x, const s
   return radius;
 }
 
-ShockRadius shock_radius_by_angle(const std::vector<double>& x, const std::vector<double>& y,
-                                  const std::vector<double>& rho, int sectors, double r_max) {
-  const std::vector<double> radius = shock_radii_per_sector(x, y, rho, sectors, r_max);
+ShockRadius radius_statistics(const std::vector<double>& radius) {
   ShockRadius out;
   double sum = 0;
   out.min = std::numeric_limits<double>::infinity();
@@ -121,7 +119,7 @@ ShockRadius shock_radius_by_angle(const std::vector<double>& x, const std::vecto
     out.min = std::min(out.min, r);
     out.max = std::max(out.max, r);
   }
-  if (out.sectors == 0) throw std::invalid_argument("shock_radius_by_angle: no particle inside r_max");
+  if (out.sectors == 0) throw std::invalid_argument("radius_statistics: no sector has a radius");
   out.mean = sum / out.sectors;
   double sq = 0;
   for (double r : radius)
@@ -129,6 +127,55 @@ ShockRadius shock_radius_by_angle(const std::vector<double>& x, const std::vecto
   out.spread = (out.max - out.min) / out.mean;
   out.rms_spread = std::sqrt(sq / out.sectors) / out.mean;
   return out;
+}
+
+ShockRadius shock_radius_by_angle(const std::vector<double>& x, const std::vector<double>& y,
+                                  const std::vector<double>& rho, int sectors, double r_max) {
+  return radius_statistics(shock_radii_per_sector(x, y, rho, sectors, r_max));
+}
+
+std::vector<double> half_rise_radii_per_sector(const std::vector<double>& x, const std::vector<double>& y,
+                                               const std::vector<double>& rho, int sectors, double r_max,
+                                               double bin, double ambient) {
+  if (sectors < 1) throw std::invalid_argument("half_rise_radii_per_sector: sectors must be >= 1");
+  if (!(r_max > 0) || !(bin > 0)) throw std::invalid_argument("half_rise_radii_per_sector: r_max, bin must be > 0");
+  const std::size_t n = x.size();
+  require_same_size(n, y, "y");
+  require_same_size(n, rho, "rho");
+  const std::size_t ns = static_cast<std::size_t>(sectors);
+  const std::size_t nb = static_cast<std::size_t>(std::ceil(r_max / bin));
+  const double dtheta = 2 * kPi / sectors;
+  std::vector<double> sum(ns * nb, 0.0);
+  std::vector<std::size_t> count(ns * nb, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = std::hypot(x[i], y[i]);
+    if (!(r < r_max)) continue;
+    const std::size_t s = std::min(ns - 1, static_cast<std::size_t>((std::atan2(y[i], x[i]) + kPi) / dtheta));
+    const std::size_t b = std::min(nb - 1, static_cast<std::size_t>(r / bin));
+    sum[s * nb + b] += rho[i];
+    ++count[s * nb + b];
+  }
+  std::vector<double> radius(ns, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t s = 0; s < ns; ++s) {
+    const double* sb = &sum[s * nb];
+    const std::size_t* cb = &count[s * nb];
+    double peak = ambient;
+    for (std::size_t b = 0; b < nb; ++b)
+      if (cb[b]) peak = std::max(peak, sb[b] / cb[b]);
+    const double level = ambient + 0.5 * (peak - ambient);
+    double outer_r = -1, outer_rho = ambient;
+    for (std::size_t b = nb; b-- > 0;) {
+      if (!cb[b]) continue;
+      const double r = (b + 0.5) * bin, mean = sb[b] / cb[b];
+      if (mean >= level) {
+        radius[s] = outer_r < 0 ? r : r + (outer_r - r) * (mean - level) / (mean - outer_rho);
+        break;
+      }
+      outer_r = r;
+      outer_rho = mean;
+    }
+  }
+  return radius;
 }
 
 double profile_l1(const RadialProfile& p, std::function<double(double)> exact, double r_lo, double r_hi) {

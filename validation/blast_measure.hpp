@@ -50,6 +50,21 @@ struct ShockRadius {
 std::vector<double> shock_radii_per_sector(const std::vector<double>& x, const std::vector<double>& y,
                                            const std::vector<double>& rho, int sectors, double r_max);
 
+/// Per-sector radius of the middle of the density jump: each sector's radial
+/// density profile (bins of width `bin` out to r_max) is walked inward from
+/// outside, and the radius is where it first reaches half-way from `ambient`
+/// to the sector's peak bin (linear interpolation between bin centres). This
+/// is the centre of an SPH-smeared shock; the density-weighted peak radius
+/// (shock_radii_per_sector) lags it by about h when the exact post-shock
+/// density falls steeply behind the shock. NaN for a sector with no particle.
+std::vector<double> half_rise_radii_per_sector(const std::vector<double>& x, const std::vector<double>& y,
+                                               const std::vector<double>& rho, int sectors, double r_max,
+                                               double bin, double ambient);
+
+/// Mean, min, max, spread and rms spread of per-sector radii, NaN skipped.
+/// Throws std::invalid_argument when every radius is NaN.
+ShockRadius radius_statistics(const std::vector<double>& radii);
+
 /// Statistics of shock_radii_per_sector() over the non-empty sectors. Throws
 /// std::invalid_argument if no sector contains a particle.
 ShockRadius shock_radius_by_angle(const std::vector<double>& x, const std::vector<double>& y,

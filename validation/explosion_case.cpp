@@ -11,49 +11,6 @@
 
 namespace sph::validation {
 
-ShockRadius half_rise_radius(const std::vector<double>& x, const std::vector<double>& y,
-                             const std::vector<double>& rho, int sectors, double r_max, double bin, double ambient) {
-  constexpr double pi = 3.14159265358979323846;
-  const int bins = static_cast<int>(std::ceil(r_max / bin));
-  std::vector<double> radii;
-  for (int s = 0; s < sectors; ++s) {
-    std::vector<double> sum(bins, 0.0);
-    std::vector<int> count(bins, 0);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double phi = std::atan2(y[i], x[i]);
-      const int sector = std::min(sectors - 1, static_cast<int>((phi + pi) / (2 * pi) * sectors));
-      const double r = std::hypot(x[i], y[i]);
-      if (sector != s || r >= r_max) continue;
-      const int b = static_cast<int>(r / bin);
-      sum[b] += rho[i];
-      ++count[b];
-    }
-    double peak = ambient;
-    for (int b = 0; b < bins; ++b)
-      if (count[b]) peak = std::max(peak, sum[b] / count[b]);
-    const double level = ambient + 0.5 * (peak - ambient);
-    double outer_r = -1, outer_rho = ambient;
-    for (int b = bins - 1; b >= 0; --b) {
-      if (!count[b]) continue;
-      const double r = (b + 0.5) * bin, mean = sum[b] / count[b];
-      if (mean >= level) {
-        radii.push_back(outer_r < 0 ? r : r + (outer_r - r) * (mean - level) / (mean - outer_rho));
-        break;
-      }
-      outer_r = r;
-      outer_rho = mean;
-    }
-  }
-  ShockRadius out{0, 1e300, 0, 0, 0, static_cast<int>(radii.size())};
-  for (double r : radii) out.mean += r, out.min = std::min(out.min, r), out.max = std::max(out.max, r);
-  out.mean /= std::max<std::size_t>(1, radii.size());
-  double var = 0;
-  for (double r : radii) var += (r - out.mean) * (r - out.mean);
-  out.spread = (out.max - out.min) / out.mean;
-  out.rms_spread = std::sqrt(var / std::max<std::size_t>(1, radii.size())) / out.mean;
-  return out;
-}
-
 BlastHistory measure_blast(const driver::Deck& deck, const std::vector<double>& times,
                            const std::vector<double>& picture_times, const std::filesystem::path& pictures) {
   BlastHistory h;
@@ -81,7 +38,7 @@ BlastHistory measure_blast(const driver::Deck& deck, const std::vector<double>& 
       BlastSample s;
       s.t = t;
       s.exact_radius = sedov.shock_radius(t);
-      s.half_rise = half_rise_radius(a.x, a.y, a.rho, 32, 1.0, 0.01, rho0);
+      s.half_rise = radius_statistics(half_rise_radii_per_sector(a.x, a.y, a.rho, 32, 1.0, 0.01, rho0));
       s.peak = shock_radius_by_angle(a.x, a.y, a.rho, 32, 1.0);
       s.profile = radial_profile(a.x, a.y, a.rho, a.vx, a.vy, 1.0, 100);
       s.density_l1 = profile_l1_relative(

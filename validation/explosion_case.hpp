@@ -2,15 +2,9 @@
 // The explosion in a gas disk (Buruchenko 2002 §1.4) against the cylindrical
 // Sedov–Taylor solution, shared by explosion_report and its test.
 //
-// Shock radius: in each of `sectors` angular sectors, the radial density
-// profile (bins of `bin` width) is walked inward from outside; the shock is
-// where it first reaches half-way between the ambient density and the
-// sector's peak (linear interpolation between bins): the middle of the SPH-
-// smeared jump. The peak radius (density-weighted radius of the particles
-// within 10 % of the sector's maximum, blast_measure.hpp) is reported too; it
-// lags the jump by about h because the exact post-shock density falls steeply
-// behind the shock. Roundness: (max - min)/mean and rms/mean of the
-// per-sector radii.
+// Shock radius over 32 sectors: the half-rise radius (the middle of the
+// SPH-smeared jump) and the peak radius, both from validation/blast_measure.hpp.
+// Roundness: (max - min)/mean and rms/mean of the per-sector radii.
 #include <filesystem>
 #include <vector>
 
@@ -35,10 +29,6 @@ struct BlastHistory {
   long cycles = 0;
   double energy_start = 0, energy_end = 0;
 };
-
-/// Per-sector half-rise radii of the density jump (see above).
-ShockRadius half_rise_radius(const std::vector<double>& x, const std::vector<double>& y,
-                             const std::vector<double>& rho, int sectors, double r_max, double bin, double ambient);
 
 /// Run an explosion deck (ideal gas, centre at the origin) to each of `times`
 /// and measure; particle CSVs at `picture_times` go to `pictures`.

@@ -7,6 +7,7 @@
 
 #include "src/deck.hpp"
 #include "src/run.hpp"
+#include "src/tests/scratch.hpp"
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -14,10 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path write_deck(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sph_test_boundaries";
-  fs::create_directories(dir);
-  std::ofstream(dir / name) << text;
-  return dir / name;
+  return test::write_deck("boundaries_" + name, name, text);
 }
 
 const char* box = R"(

@@ -17,28 +17,23 @@
 #include "src/deck.hpp"
 #include "src/run.hpp"
 #include "src/simulation.hpp"
+#include "src/tests/scratch.hpp"
 
 using namespace sph;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("sph_test_run_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using test::scratch;
 
 /// A copper block (12 x 6) hitting a plate (40 x 5) of `plate` at 5 km/s.
 fs::path small_impact_deck(const std::string& formulation, const std::string& plate = "aluminium") {
-  const fs::path file = scratch("deck_" + formulation + plate) / "small_impact.toml";
-  std::ofstream(file) << R"(
+  return test::write_deck("run_deck_" + formulation + plate, "small_impact.toml", std::string(R"(
 [case]
 title = "small Cu/Al impact"
 dimension = 2
 [numerics]
-formulation = ")" << formulation << R"("
+formulation = ")") + formulation + R"("
 end_time = "2 us"
 [output]
 interval = "0.1 us"
@@ -57,12 +52,11 @@ count = [12, 6]
 spacing = "0.2 mm"
 velocity = ["0 m/s", "-5 km/s"]
 [[block]]
-material = ")" << plate << R"("
+material = ")" + plate + R"("
 lower = ["-4 mm", "-1 mm"]
 count = [40, 5]
 spacing = "0.2 mm"
-)";
-  return file;
+)");
 }
 
 template <class Sim>

@@ -10,6 +10,7 @@
 
 #include "src/deck.hpp"
 #include "src/run.hpp"
+#include "src/tests/scratch.hpp"
 
 using namespace sph;
 namespace fs = std::filesystem;
@@ -17,14 +18,11 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path compression_deck(const std::string& rule) {
-  const fs::path dir = fs::temp_directory_path() / ("sph_test_h_" + rule);
-  fs::create_directories(dir);
-  const fs::path file = dir / "compression.toml";
-  std::ofstream(file) << R"(
+  return test::write_deck("h_" + rule, "compression.toml", std::string(R"(
 [case]
 dimension = 2
 [numerics]
-smoothing_length_rule = ")" << rule << R"("
+smoothing_length_rule = ")") + rule + R"("
 end_time = 1.0
 [viscosity]
 alpha = 0.0
@@ -39,8 +37,7 @@ count = [30, 30]
 spacing = 0.1
 density = 1.0
 specific_internal_energy = 0.0
-)";
-  return file;
+)");
 }
 
 struct Compression {

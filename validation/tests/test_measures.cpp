@@ -303,3 +303,24 @@ TEST_CASE("linear RT growth rate sqrt(A k g)", "[validation][rt]") {
   CHECK_THROWS_AS(linear_theory_sigma(1, 10, 2 * kPi, 100), std::invalid_argument);
   CHECK_THROWS_AS(linear_theory_sigma(0, 1, 2 * kPi, 100), std::invalid_argument);
 }
+
+TEST_CASE("half_rise_radii_per_sector finds the middle of a density step", "[blast]") {
+  // Particles on rings r = 0.005, 0.015, ..., density 3 inside r = 0.5, 1 outside.
+  std::vector<double> x, y, rho;
+  for (int k = 0; k < 100; ++k) {
+    const double r = 0.005 + 0.01 * k;
+    for (int q = 0; q < 64; ++q) {
+      const double phi = 2 * 3.14159265358979323846 * (q + 0.5) / 64;
+      x.push_back(r * std::cos(phi));
+      y.push_back(r * std::sin(phi));
+      rho.push_back(r < 0.5 ? 3.0 : 1.0);
+    }
+  }
+  const auto radii = sph::validation::half_rise_radii_per_sector(x, y, rho, 8, 1.0, 0.01, 1.0);
+  REQUIRE(radii.size() == 8);
+  for (double r : radii) CHECK(r == Approx(0.5).epsilon(1e-9));  // 0.495 + 0.01 (3-2)/(3-1)
+  const auto stats = sph::validation::radius_statistics(radii);
+  CHECK(stats.sectors == 8);
+  CHECK(stats.spread == Approx(0.0).margin(1e-12));
+  CHECK_THROWS_AS(sph::validation::radius_statistics({std::nan(""), std::nan("")}), std::invalid_argument);
+}
