@@ -23,7 +23,7 @@ HalfPairList brute_force_pairs(const double* x, std::size_t n, double radius) {
     }
     list.row_begin[i + 1] = list.partner.size();
   }
-  list.build_transpose();
+  list.finish();
   return list;
 }
 

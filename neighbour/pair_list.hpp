@@ -1,10 +1,12 @@
 #pragma once
 // Half pair list in CSR form, the contract between the neighbour finder and the
 // pair loops. Each unordered pair {i, j} appears exactly once, as (i, j) with
-// i < j, in row i; rows are in ascending i, partners within a row in an order
-// fixed by the builder (the kd-tree's traversal order, or ascending j for the
-// brute-force oracle), so the list (and every sum taken over it in order) does
-// not depend on the number of threads that built it.
+// i < j, in row i; rows are in ascending i, partners within a row local first
+// (below), each part in an order fixed by the builder (the kd-tree's traversal
+// order, or ascending j for the brute-force oracle), so the list (and every
+// sum taken over it in order) does not depend on the number of threads that
+// built it.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,37 +20,69 @@ struct HalfPairList {
   std::vector<std::size_t> row_begin;  ///< n+1 offsets into `partner`
   std::vector<Index> partner;          ///< j of pair slot s (its i is the row)
 
-  /// Transpose: for particle j, the slots s in which j is the partner,
-  /// ascending, in [col_begin[j], col_begin[j+1]) of `col_slot`; `col_owner`
-  /// holds the row particle i of each such slot.
+  /// Blocks: the points fall into fixed blocks of `block` consecutive
+  /// indices. Within row i, the partners in i's own block ("local") come
+  /// first, in [row_begin[i], local_end[i]); the rest ("remote", always in a
+  /// later block, as j > i) follow. A pair loop that gives each block to one
+  /// thread can add a local pair's j-side term straight into j; only remote
+  /// pairs need a slot of their own. The blocks do not depend on the number of
+  /// threads, so neither does any sum taken this way.
+  static constexpr std::size_t block = 512;
+  std::vector<std::size_t> local_end;     ///< n: end of row i's local partners
+  std::vector<std::size_t> remote_begin;  ///< n+1: remote slot of row i's first remote pair
+
+  /// Transpose of the remote pairs: for particle j, the remote slots r in
+  /// which j is the partner, ascending, in [col_begin[j], col_begin[j+1]) of
+  /// `col_slot`; `col_owner` holds the row particle i of each.
   std::vector<std::size_t> col_begin;
   std::vector<std::size_t> col_slot;
   std::vector<Index> col_owner;
 
   std::size_t particles() const { return row_begin.empty() ? 0 : row_begin.size() - 1; }
   std::size_t pairs() const { return partner.size(); }
+  std::size_t remote_pairs() const { return remote_begin.empty() ? 0 : remote_begin.back(); }
+  std::size_t blocks(std::size_t rows) const { return (rows + block - 1) / block; }
 
-  /// Fill the transpose from the rows (deterministic counting sort).
-  void build_transpose();
+  /// After the rows are filled: order each row local-first (keeping the
+  /// builder's order within each part), number the remote pairs and
+  /// transpose them (deterministic counting sort).
+  void finish();
 };
 
-inline void HalfPairList::build_transpose() {
-  // Counting sort by partner, in parallel: thread t counts and then fills the
-  // slots of its own contiguous block of rows. Column j lists thread 0's
-  // slots first, then thread 1's, ..., each ascending, so every column is in
-  // ascending slot order whatever the number of threads.
+inline void HalfPairList::finish() {
   const std::size_t n = particles();
   const int threads = omp_get_max_threads();
+  local_end.resize(n);
+  remote_begin.assign(n + 1, 0);
   std::vector<std::size_t> offset(static_cast<std::size_t>(threads) * n + 1, 0);
   col_begin.assign(n + 1, 0);
-  col_slot.resize(partner.size());
-  col_owner.resize(partner.size());
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), used = omp_get_num_threads();
     const std::size_t lo = n * t / used, hi = n * (t + 1) / used;
+    std::vector<Index> remote;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t b = i / block;
+      std::size_t keep = row_begin[i];
+      remote.clear();
+      for (std::size_t s = row_begin[i]; s < row_begin[i + 1]; ++s) {
+        if (partner[s] / block == b) partner[keep++] = partner[s];
+        else remote.push_back(partner[s]);
+      }
+      std::copy(remote.begin(), remote.end(), partner.begin() + static_cast<std::ptrdiff_t>(keep));
+      local_end[i] = keep;
+      remote_begin[i + 1] = remote.size();
+    }
+#pragma omp barrier
+#pragma omp single
+    for (std::size_t i = 0; i < n; ++i) remote_begin[i + 1] += remote_begin[i];
+    // Counting sort by partner: thread t counts and then fills the remote
+    // slots of its own contiguous block of rows. Column j lists thread 0's
+    // slots first, then thread 1's, ..., each ascending, so every column is
+    // in ascending slot order whatever the number of threads.
     std::size_t* mine = &offset[static_cast<std::size_t>(t) * n];
-    for (std::size_t s = row_begin[lo]; s < row_begin[hi]; ++s) ++mine[partner[s]];
+    for (std::size_t i = lo; i < hi; ++i)
+      for (std::size_t s = local_end[i]; s < row_begin[i + 1]; ++s) ++mine[partner[s]];
 #pragma omp barrier
 #pragma omp single
     {
@@ -64,11 +98,13 @@ inline void HalfPairList::build_transpose() {
         }
       }
       col_begin[n] = running;
+      col_slot.resize(running);
+      col_owner.resize(running);
     }
     for (std::size_t i = lo; i < hi; ++i)
-      for (std::size_t s = row_begin[i]; s < row_begin[i + 1]; ++s) {
+      for (std::size_t s = local_end[i]; s < row_begin[i + 1]; ++s) {
         const std::size_t at = mine[partner[s]]++;
-        col_slot[at] = s;
+        col_slot[at] = remote_begin[i] + (s - local_end[i]);
         col_owner[at] = static_cast<Index>(i);
       }
   }

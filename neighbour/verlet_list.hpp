@@ -304,7 +304,7 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   list_.partner.clear();
   list_.partner.reserve(list_.row_begin[n]);
   for (const auto& part : partners) list_.partner.insert(list_.partner.end(), part.begin(), part.end());
-  list_.build_transpose();
+  list_.finish();
 }
 
 }  // namespace sph::neighbour

@@ -21,10 +21,15 @@ struct ArtificialStress {
   bool active() const { return epsilon > 0.0; }
   /// R_i for a particle with (background-subtracted) pressure p.
   double stress(double p, double rho) const { return p < 0.0 ? epsilon * (-p) / (rho * rho) : 0.0; }
-  /// f_ij^n for a pair at distance r with pair smoothing length h.
+  /// 1 / W(dp, h) in units of the kernel's norm (the same for every h).
   template <class Kernel>
-  double repulsion(double r, double h) const {
-    const double f = Kernel::W(r, h) / Kernel::W(spacing_over_h * h, h);
+  double inverse_reference() const {
+    return 1.0 / Kernel::shape(spacing_over_h);
+  }
+  /// f_ij^n for a pair at q = r/h_ij, with inverse_reference() hoisted.
+  template <class Kernel>
+  double repulsion(double q, double inverse_reference) const {
+    const double f = Kernel::shape(q) * inverse_reference;
     double fn = f;
     for (int k = 1; k < exponent; ++k) fn *= f;
     return fn;

@@ -105,14 +105,8 @@ struct Boundaries {
         images_.push_back(im);
       }
     }
-    p.resize(n + images_.size());
+    p.resize(n + images_.size());  // new rows zero: images carry no rates
     p.ghosts = images_.size();
-    // Images carry no rates (the pair loop and the integrator touch real rows
-    // only); zero them, as resize leaves Eigen vectors uninitialised.
-    for (std::size_t g = n; g < p.size(); ++g) {
-      p.dv_dt[g] = Vec::Zero();
-      p.drho_dt[g] = p.de_dt[g] = p.dh_dt[g] = 0.0;
-    }
     update_images(p);
   }
 

@@ -16,9 +16,10 @@
 // The summation cannot drift from the particle distribution.
 //
 // Atomic-free symmetric accumulation as in PairRates (physics/equations.hpp):
-// row i owns its own sum, j's term of pair (i, j) goes to the pair's slot and
-// is added in phase 2 in ascending slot order, so the result is bitwise the
-// same for any thread count. Only real particles are summed; images take their
+// one thread runs each block of the pair list; j's term of pair (i, j) goes
+// straight into j when j is in i's block, else to the pair's slot, added in
+// phase 2 in ascending slot order, so the result is bitwise the same for any
+// thread count. Only real particles are summed; images take their
 // source's density (Boundaries::update_images).
 #include <algorithm>
 #include <cstddef>
@@ -35,28 +36,43 @@ class SummationDensity {
   /// Sets p.rho[i] for the real particles from positions, masses and h.
   void compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs) {
     const std::size_t n = p.real();
-    slots_.resize(pairs.pairs());
-    sum_.resize(n);
+    slots_.resize(pairs.remote_pairs());
+    sum_.resize(p.size());
     const auto* row_begin = pairs.row_begin.data();
+    const auto* local_end = pairs.local_end.data();
+    const auto* remote_begin = pairs.remote_begin.data();
     const auto* partner = pairs.partner.data();
+    const std::size_t block = neighbour::HalfPairList::block;
 #pragma omp parallel
     {
-#pragma omp for schedule(dynamic, 64)
-      for (std::size_t i = 0; i < n; ++i) {
-        const double hi = p.h[i];
-        double rho = p.m[i] * Kernel::W(0.0, hi);  // self term
-        for (std::size_t s = row_begin[i]; s < row_begin[i + 1]; ++s) {
-          const std::size_t j = partner[s];
-          const double r = (p.x[i] - p.x[j]).norm();
-          const double w = Symmetrisation::template value<Kernel>(r, hi, p.h[j]);
-          rho += p.m[j] * w;
-          slots_[s] = p.m[i] * w;
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t first = 0; first < n; first += block) {
+        const std::size_t last = std::min(first + block, n);
+        std::fill(sum_.begin() + first, sum_.begin() + std::min(first + block, p.size()), 0.0);
+        for (std::size_t i = first; i < last; ++i) {
+          const double hi = p.h[i];
+          double rho = p.m[i] * Kernel::W(0.0, hi);  // self term
+          auto w_ij = [&](std::size_t j) {
+            return Symmetrisation::template value<Kernel>((p.x[i] - p.x[j]).norm(), hi, p.h[j]);
+          };
+          for (std::size_t s = row_begin[i]; s < local_end[i]; ++s) {  // j in this block
+            const std::size_t j = partner[s];
+            const double w = w_ij(j);
+            rho += p.m[j] * w;
+            sum_[j] += p.m[i] * w;
+          }
+          for (std::size_t s = local_end[i], r = remote_begin[i]; s < row_begin[i + 1]; ++s, ++r) {  // a later block
+            const std::size_t j = partner[s];
+            const double w = w_ij(j);
+            rho += p.m[j] * w;
+            slots_[r] = p.m[i] * w;
+          }
+          sum_[i] += rho;
         }
-        sum_[i] = rho;
       }
       const auto* col_begin = pairs.col_begin.data();
       const auto* col_slot = pairs.col_slot.data();
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
       for (std::size_t j = 0; j < n; ++j) {
         double rho = sum_[j];
         for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) rho += slots_[col_slot[k]];

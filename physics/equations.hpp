@@ -18,12 +18,15 @@
 // implies, which drove e < 0 and a blow-up at 0.7 us in the Cu/Al impact.
 //
 // Atomic-free symmetric accumulation. Each pair (i < j) is evaluated once, by
-// the thread that owns row i. Its i-side terms go straight into particle i
-// (only that thread writes i in phase 1); its j-side terms go into the pair's
-// own slot. In phase 2 every particle j adds its slots, in ascending slot
-// order, from the transposed list. No two threads write one location, and every
-// sum is taken in an order fixed by the pair list alone, so the rates are
-// bitwise the same for any thread count.
+// the thread that owns i's block of the pair list (neighbour/pair_list.hpp:
+// fixed blocks of consecutive particles; one thread runs a whole block, rows in
+// order). Its i-side terms go into i's accumulator; its j-side terms go
+// straight into j's accumulator when j is in the same block (local pair, no
+// other thread touches that block), or into the pair's own slot when j is in
+// a later block (remote pair). In phase 2 every particle adds its remote
+// slots, in ascending slot order, from the transposed list. No two threads
+// write one location, and every sum is taken in an order fixed by the pair
+// list alone, so the rates are bitwise the same for any thread count.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -36,12 +39,15 @@
 namespace sph::physics {
 
 /// Kernel symmetrisation for unequal h (shared/reference §8); both make
-/// grad_i W_ij = -grad_j W_ji, hence exact momentum conservation.
+/// grad_i W_ij = -grad_j W_ji, hence exact momentum conservation. grad_factor
+/// is (1/r) dW_ij/dr with one division (1/h_i, 1/h_j come hoisted per particle).
 /// (i) W_ij = W(r, (h_i + h_j)/2)  (Benz; used with constant h too)
 struct MeanSmoothingLength {
   template <class Kernel>
-  static double grad_factor(double r, double hi, double hj) {
-    return Kernel::dW_dr_over_r(r, 0.5 * (hi + hj));
+  static double grad_factor(double r, double hi, double hj, double /*inv_hi*/, double /*inv_hj*/) {
+    const double h = 0.5 * (hi + hj), d = std::max(r, h);
+    const double inverse = 1.0 / (h * d);  // 1/h = d inverse; 1/q = h/r = h h inverse wherever r >= h
+    return Kernel::gradient_factor(r * d * inverse, h * h * inverse, d * inverse);
   }
   template <class Kernel>
   static double value(double r, double hi, double hj) {
@@ -51,8 +57,10 @@ struct MeanSmoothingLength {
 /// (ii) W_ij = [W(r, h_i) + W(r, h_j)]/2  (Hernquist & Katz 1989)
 struct MeanKernel {
   template <class Kernel>
-  static double grad_factor(double r, double hi, double hj) {
-    return 0.5 * (Kernel::dW_dr_over_r(r, hi) + Kernel::dW_dr_over_r(r, hj));
+  static double grad_factor(double r, double hi, double hj, double inv_hi, double inv_hj) {
+    const double inv_r = 1.0 / std::max(r, std::min(hi, hj));  // exact wherever a kernel reads 1/q (r >= h)
+    return 0.5 * (Kernel::gradient_factor(r * inv_hi, hi * inv_r, inv_hi) +
+                  Kernel::gradient_factor(r * inv_hj, hj * inv_r, inv_hj));
   }
   template <class Kernel>
   static double value(double r, double hi, double hj) {
@@ -134,31 +142,42 @@ class PairRates {
                const PressureTerms& terms = {});
 
  private:
-  /// j-side terms of one pair: dv_j += a; drho_j += rho_j b; de_j += c.
-  struct Slot {
+  /// The terms of one pair to add to dv/dt, (1/rho) drho/dt and de/dt.
+  struct Terms {
     Vec a;
     double b, c;
+    void add(const Terms& t) {
+      a += t.a;
+      b += t.b;
+      c += t.c;
+    }
   };
-  std::vector<Slot> slots_;
+  std::vector<Terms> slots_;        ///< j-side terms of the remote pairs
+  std::vector<Terms> accumulated_;  ///< per particle: own rows and local pairs (images included)
   // per-particle factors hoisted out of the pair loop (images included)
   std::vector<typename Form::Factors> factors_;
-  std::vector<double> volume_, stress_;
+  std::vector<double> volume_, stress_, inv_h_;
 };
 
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
 void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                                                 const Viscosity& viscosity, const PressureTerms& terms) {
   const std::size_t n = p.real();  // rows and sums of real particles only; ghosts are partners
-  slots_.resize(pairs.pairs());
-  const auto* row_begin = pairs.row_begin.data();
-  const auto* partner = pairs.partner.data();
-
   const std::size_t all = p.size();
+  slots_.resize(pairs.remote_pairs());
+  accumulated_.resize(all);
   factors_.resize(all);
   volume_.resize(all);
   stress_.resize(all);
+  inv_h_.resize(all);
+  const auto* row_begin = pairs.row_begin.data();
+  const auto* local_end = pairs.local_end.data();
+  const auto* remote_begin = pairs.remote_begin.data();
+  const auto* partner = pairs.partner.data();
   const ArtificialStress& artificial_stress = terms.artificial_stress;
   const bool stressed = artificial_stress.active();
+  const double stress_reference = stressed ? artificial_stress.template inverse_reference<Kernel>() : 0.0;
+  const std::size_t block = neighbour::HalfPairList::block;
 #pragma omp parallel
   {
     // Phase 0: per-particle factors, so the pair loop has no divisions by them.
@@ -168,70 +187,68 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       factors_[k] = Form::factors(pressure, p.rho[k], p.m[k]);
       stress_[k] = artificial_stress.stress(pressure, p.rho[k]);
       volume_[k] = p.m[k] / p.rho[k];
+      inv_h_[k] = 1.0 / p.h[k];
     }
-    // Phase 1: rows.
-#pragma omp for schedule(dynamic, 64)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec xi = p.x[i], vi = p.v[i];
-      const double rho_i = p.rho[i], hi = p.h[i], ci = p.sound_speed[i], mi = p.m[i];
-      const auto factors_i = factors_[i];
-      const double stress_i = stress_[i];
-      const double mi_over_rho_i = volume_[i];
-      Vec dv = Vec::Zero();
-      double drho = 0.0, de = 0.0;
-      for (std::size_t s = row_begin[i]; s < row_begin[i + 1]; ++s) {
-        const std::size_t j = partner[s];
-        const Vec x_ij = xi - p.x[j];
-        const Vec v_ij = vi - p.v[j];
-        const double r2 = x_ij.squaredNorm();
-        const double hj = p.h[j];
-        const double reach = Kernel::support * std::max(hi, hj);
-        Slot& slot = slots_[s];
-        if (r2 >= reach * reach) {  // a skin pair of the Verlet list: no interaction
-          slot = Slot{Vec::Zero(), 0.0, 0.0};
-          continue;
-        }
-        const double r = std::sqrt(r2);
-        const double h_ij = 0.5 * (hi + hj);
-        const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj) * x_ij;  // grad_i W_ij
-        const double rho_j = p.rho[j], mj = p.m[j];
-        PairPressure pressure = Form::pair(factors_i, factors_[j]);  // P_i/rho_i^2 + P_j/rho_j^2 in (4)
-        if (stressed && stress_i + stress_[j] > 0.0) {  // off in most decks; zero unless a partner is in tension
-          const double fn = artificial_stress.template repulsion<Kernel>(r, h_ij);
-          const double ri = stress_i * fn, rj = stress_[j] * fn;
-          pressure = {pressure.momentum + ri + rj, pressure.work_i + ri, pressure.work_j + rj};
-        }
-        const double Pi_ij = viscosity(v_ij.dot(x_ij), r2, h_ij, ci + p.sound_speed[j], rho_i + rho_j);
-        const double sym = pressure.momentum + Pi_ij;
-        const double vgrad = v_ij.dot(grad_W);  // v_ij . grad_i W_ij = v_ji . grad_j W_ji
-        dv -= (mj * sym) * grad_W;                // eq. (4), i side
-        drho += volume_[j] * vgrad;               // eq. (3), i side
-        de += mj * (pressure.work_i + 0.5 * Pi_ij) * vgrad;  // eq. (5), i side
-        slot.a = (mi * sym) * grad_W;                          // eq. (4), j side
-        slot.b = mi_over_rho_i * vgrad;                        // eq. (3), j side
-        slot.c = mi * (pressure.work_j + 0.5 * Pi_ij) * vgrad;  // eq. (5), j side
+    // Phase 1: blocks of rows.
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t first = 0; first < n; first += block) {
+      const std::size_t last = std::min(first + block, n);
+      std::fill(accumulated_.begin() + first, accumulated_.begin() + std::min(first + block, all), Terms{Vec::Zero(), 0.0, 0.0});
+      for (std::size_t i = first; i < last; ++i) {
+        const Vec xi = p.x[i], vi = p.v[i];
+        const double rho_i = p.rho[i], hi = p.h[i], ci = p.sound_speed[i], mi = p.m[i], inv_hi = inv_h_[i];
+        const auto factors_i = factors_[i];
+        const double stress_i = stress_[i];
+        const double mi_over_rho_i = volume_[i];
+        Terms own{Vec::Zero(), 0.0, 0.0};
+        // The pair (i, j): adds i's terms to `own` and returns j's; false for a
+        // skin pair of the Verlet list (no interaction).
+        auto interact = [&](std::size_t j, Terms& other) {
+          const Vec x_ij = xi - p.x[j];
+          const double r2 = x_ij.squaredNorm();
+          const double hj = p.h[j];
+          const double reach = Kernel::support * std::max(hi, hj);
+          if (r2 >= reach * reach) return false;
+          const Vec v_ij = vi - p.v[j];
+          const double r = std::sqrt(r2);
+          const double h_ij = 0.5 * (hi + hj);
+          const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj, inv_hi, inv_h_[j]) * x_ij;  // grad_i W_ij
+          const double rho_j = p.rho[j], mj = p.m[j];
+          PairPressure pressure = Form::pair(factors_i, factors_[j]);  // P_i/rho_i^2 + P_j/rho_j^2 in (4)
+          if (stressed && stress_i + stress_[j] > 0.0) {  // off in most decks; zero unless a partner is in tension
+            const double fn = artificial_stress.template repulsion<Kernel>(r / h_ij, stress_reference);
+            const double ri = stress_i * fn, rj = stress_[j] * fn;
+            pressure = {pressure.momentum + ri + rj, pressure.work_i + ri, pressure.work_j + rj};
+          }
+          const double Pi_ij = viscosity(v_ij.dot(x_ij), r2, h_ij, ci + p.sound_speed[j], rho_i + rho_j);
+          const double sym = pressure.momentum + Pi_ij;
+          const double vgrad = v_ij.dot(grad_W);  // v_ij . grad_i W_ij = v_ji . grad_j W_ji
+          own.a -= (mj * sym) * grad_W;                          // eq. (4), i side
+          own.b += volume_[j] * vgrad;                           // eq. (3), i side
+          own.c += mj * (pressure.work_i + 0.5 * Pi_ij) * vgrad;   // eq. (5), i side
+          other.a = (mi * sym) * grad_W;                         // eq. (4), j side
+          other.b = mi_over_rho_i * vgrad;                       // eq. (3), j side
+          other.c = mi * (pressure.work_j + 0.5 * Pi_ij) * vgrad;  // eq. (5), j side
+          return true;
+        };
+        Terms other;
+        for (std::size_t s = row_begin[i]; s < local_end[i]; ++s)  // j in this block
+          if (interact(partner[s], other)) accumulated_[partner[s]].add(other);
+        for (std::size_t s = local_end[i], r = remote_begin[i]; s < row_begin[i + 1]; ++s, ++r)  // j in a later block
+          if (!interact(partner[s], slots_[r])) slots_[r] = Terms{Vec::Zero(), 0.0, 0.0};
+        accumulated_[i].add(own);
       }
-      p.dv_dt[i] = dv;
-      p.drho_dt[i] = drho;  // times rho_i in phase 2
-      p.de_dt[i] = de;
     }
-    // Phase 2: columns (implicit barrier above).
+    // Phase 2: remote slots by column (implicit barrier above).
     const auto* col_begin = pairs.col_begin.data();
     const auto* col_slot = pairs.col_slot.data();
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(static)
     for (std::size_t j = 0; j < n; ++j) {
-      Vec dv = Vec::Zero();
-      double b = 0.0, c = 0.0;
-      for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) {
-        const Slot& slot = slots_[col_slot[k]];
-        dv += slot.a;
-        b += slot.b;
-        c += slot.c;
-      }
-      const double rho_j = p.rho[j];
-      p.dv_dt[j] += dv;
-      p.drho_dt[j] = rho_j * (p.drho_dt[j] + b);
-      p.de_dt[j] += c;
+      Terms sum = accumulated_[j];
+      for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) sum.add(slots_[col_slot[k]]);
+      p.dv_dt[j] = sum.a;
+      p.drho_dt[j] = p.rho[j] * sum.b;
+      p.de_dt[j] = sum.c;
     }
   }
 }

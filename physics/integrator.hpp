@@ -10,7 +10,6 @@
 // force evaluation per cycle (the rates of the final kick are those of the
 // next cycle's first kick), which halves the cost of a predictor–corrector.
 #include <cstddef>
-#include <vector>
 
 #include "physics/particles.hpp"
 
@@ -22,40 +21,34 @@ class Leapfrog {
   using Vec = typename Particles<Dim>::Vec;
 
   /// Advance p by dt. `evaluate(p)` must refresh the derived fields and all
-  /// rates at the state it is given (called exactly once).
+  /// rates at the state it is given (called exactly once); it may reorder the
+  /// particles (Particles::permute), which carries the half-step values along.
   template <class Evaluate>
   void step(Particles<Dim>& p, double dt, Evaluate&& evaluate) {
     const std::size_t n = p.real();
-    v_half_.resize(n);
-    rho_half_.resize(n);
-    e_half_.resize(n);
-    h_half_.resize(n);
     const double half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      v_half_[i] = p.v[i] + half * p.dv_dt[i];
-      rho_half_[i] = p.rho[i] + half * p.drho_dt[i];
-      e_half_[i] = p.e[i] + half * p.de_dt[i];
-      h_half_[i] = p.h[i] + half * p.dh_dt[i];
-      p.x[i] += dt * v_half_[i];
-      p.v[i] = v_half_[i] + half * p.dv_dt[i];
-      p.rho[i] = rho_half_[i] + half * p.drho_dt[i];
-      p.e[i] = e_half_[i] + half * p.de_dt[i];
-      p.h[i] = h_half_[i] + half * p.dh_dt[i];
+      p.v_half[i] = p.v[i] + half * p.dv_dt[i];
+      p.rho_half[i] = p.rho[i] + half * p.drho_dt[i];
+      p.e_half[i] = p.e[i] + half * p.de_dt[i];
+      p.h_half[i] = p.h[i] + half * p.dh_dt[i];
+      p.x[i] += dt * p.v_half[i];
+      p.v[i] = p.v_half[i] + half * p.dv_dt[i];
+      p.rho[i] = p.rho_half[i] + half * p.drho_dt[i];
+      p.e[i] = p.e_half[i] + half * p.de_dt[i];
+      p.h[i] = p.h_half[i] + half * p.dh_dt[i];
     }
     evaluate(p);
+    const std::size_t m = p.real();  // as many particles as before, perhaps reordered
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      p.v[i] = v_half_[i] + half * p.dv_dt[i];
-      p.rho[i] = rho_half_[i] + half * p.drho_dt[i];
-      p.e[i] = e_half_[i] + half * p.de_dt[i];
-      p.h[i] = h_half_[i] + half * p.dh_dt[i];
+    for (std::size_t i = 0; i < m; ++i) {
+      p.v[i] = p.v_half[i] + half * p.dv_dt[i];
+      p.rho[i] = p.rho_half[i] + half * p.drho_dt[i];
+      p.e[i] = p.e_half[i] + half * p.de_dt[i];
+      p.h[i] = p.h_half[i] + half * p.dh_dt[i];
     }
   }
-
- private:
-  std::vector<Vec> v_half_;
-  std::vector<double> rho_half_, e_half_, h_half_;
 };
 
 }  // namespace sph::physics

@@ -9,48 +9,61 @@
 
 namespace sph::physics {
 
+/// x^n for a small positive n known at compile time.
+template <int N>
+double power(double x) {
+  double y = x;
+  for (int d = 1; d < N; ++d) y *= x;
+  return y;
+}
+
 /// sigma_d / h^d, the normalisation of a kernel with support in units of h.
 template <int Dim>
 double kernel_norm(double sigma, double h) {
-  double hd = h;
-  for (int d = 1; d < Dim; ++d) hd *= h;
-  return sigma / hd;
+  return sigma / power<Dim>(h);
 }
 
+/// W, dW/dr and (1/r) dW/dr of a radial kernel from its shape w(q) and
+/// (1/q) dw/dq (K::shape, K::shape_gradient), W(r, h) = sigma_d / h^d w(r/h).
+template <class K, int Dim>
+struct RadialKernel {
+  static double norm(double h) { return kernel_norm<Dim>(K::sigma, h); }
+  /// W(r, h)
+  static double W(double r, double h) { return norm(h) * K::shape(r / h); }
+  /// dW/dr (r, h); grad_i W_ij = dW/dr * (x_i - x_j) / r.
+  static double dW_dr(double r, double h) { return r * dW_dr_over_r(r, h); }
+  /// (1/r) dW/dr = norm(h)/h^2 (1/q) dw/dq, the factor that multiplies
+  /// x_i - x_j in grad_i W_ij; finite as r -> 0, so coincident particles are safe.
+  static double dW_dr_over_r(double r, double h) {
+    const double q = r / h;
+    return gradient_factor(q, q >= 1.0 ? 1.0 / q : 0.0, 1.0 / h);
+  }
+  /// The same from q = r/h, 1/q (read only where q >= 1) and 1/h, without a
+  /// division: the form the pair loops use.
+  static double gradient_factor(double q, double inv_q, double inv_h) {
+    return K::sigma * power<Dim + 2>(inv_h) * K::shape_gradient(q, inv_q);
+  }
+};
+
 template <int Dim>
-struct CubicSpline {
+struct CubicSpline : RadialKernel<CubicSpline<Dim>, Dim> {
   static constexpr double support = 2.0;  ///< W = 0 for r >= support * h
   static constexpr double pi = 3.14159265358979323846;
   static constexpr double sigma = Dim == 1 ? 2.0 / 3.0 : Dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
 
-  static double norm(double h) { return kernel_norm<Dim>(sigma, h); }
-
-  /// W(r, h)
-  static double W(double r, double h) {
-    const double q = r / h;
+  /// Shape w(q): W(r, h) = norm(h) w(r/h).
+  static double shape(double q) {
     if (q >= 2.0) return 0.0;
     const double s = 2.0 - q;
-    const double w = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * s * s * s;
-    return norm(h) * w;
+    return q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * s * s * s;
   }
-
-  /// dW/dr (r, h); grad_i W_ij = dW/dr * (x_i - x_j) / r.
-  static double dW_dr(double r, double h) {
-    const double q = r / h;
+  /// (1/q) dw/dq, so that (1/r) dW/dr = norm(h)/h^2 (1/q) dw/dq. `inv_q` = 1/q
+  /// is read only where q >= 1 (the pair loop passes it without a division
+  /// of its own); the inner branch is finite at q = 0.
+  static double shape_gradient(double q, double inv_q) {
     if (q >= 2.0) return 0.0;
     const double s = 2.0 - q;
-    const double dw = q < 1.0 ? -3.0 * q + 2.25 * q * q : -0.75 * s * s;
-    return norm(h) * dw / h;
-  }
-
-  /// (1/r) dW/dr, the factor that multiplies x_i - x_j in grad_i W_ij; finite
-  /// as r -> 0 (it tends to -3 norm/h^2), so coincident particles are safe.
-  static double dW_dr_over_r(double r, double h) {
-    const double q = r / h;
-    if (q >= 2.0) return 0.0;
-    const double s = 2.0 - q;
-    const double f = q < 1.0 ? -3.0 + 2.25 * q : -0.75 * s * s / q;
-    return norm(h) * f / (h * h);
+    return q < 1.0 ? -3.0 + 2.25 * q : -0.75 * s * s * inv_q;
   }
 };
 
@@ -64,32 +77,23 @@ namespace sph::physics {
 /// sigma_2 = 7/(4 pi), sigma_3 = 21/(16 pi). Its Fourier transform is positive,
 /// so it has no pairing instability at any neighbour number.
 template <int Dim>
-struct WendlandC2 {
+struct WendlandC2 : RadialKernel<WendlandC2<Dim>, Dim> {
   static_assert(Dim == 2 || Dim == 3, "Wendland C2 is the 2D/3D kernel");
   static constexpr double support = 2.0;
   static constexpr double pi = 3.14159265358979323846;
   static constexpr double sigma = Dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
 
-  static double norm(double h) { return kernel_norm<Dim>(sigma, h); }
-  static double W(double r, double h) {
-    const double q = r / h;
+  /// Shape w(q) = (1 - q/2)^4 (1 + 2q): W(r, h) = norm(h) w(r/h).
+  static double shape(double q) {
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q, u2 = u * u;
-    return norm(h) * u2 * u2 * (1.0 + 2.0 * q);
+    return u2 * u2 * (1.0 + 2.0 * q);
   }
-  /// dW/dr = -5 q (1 - q/2)^3 norm / h
-  static double dW_dr(double r, double h) {
-    const double q = r / h;
+  /// (1/q) dw/dq = -5 (1 - q/2)^3, finite at q = 0 (inv_q unused).
+  static double shape_gradient(double q, double /*inv_q*/) {
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q;
-    return -5.0 * q * u * u * u * norm(h) / h;
-  }
-  /// (1/r) dW/dr = -5 (1 - q/2)^3 norm / h^2, finite at r = 0.
-  static double dW_dr_over_r(double r, double h) {
-    const double q = r / h;
-    if (q >= 2.0) return 0.0;
-    const double u = 1.0 - 0.5 * q;
-    return -5.0 * u * u * u * norm(h) / (h * h);
+    return -5.0 * u * u * u;
   }
 };
 

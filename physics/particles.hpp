@@ -4,7 +4,9 @@
 // snapshots. Resizing, reordering, output (and later checkpoints) all walk that
 // one declaration, so a new field is one line.
 #include <cstddef>
+#include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,8 +15,9 @@ namespace sph::physics {
 
 /// What a field is for: integrated by the time stepper, derived from the
 /// integrated state (EOS), a time derivative, a history variable updated by a
-/// material model (it changes but has no rate), or a constant label.
-enum class Role { integrated, derived, rate, history, constant };
+/// material model (it changes but has no rate), the integrator's state within
+/// one step (meaningless between steps), or a constant label.
+enum class Role { integrated, derived, rate, history, stage, constant };
 
 struct FieldInfo {
   const char* name;  ///< name in snapshots and messages
@@ -44,6 +47,12 @@ struct Particles {
   std::vector<double> dh_dt;          ///< smoothing-length rule [m/s]
   // history
   std::vector<double> failed;         ///< 1 once the spall cut-off has failed the particle, else 0
+  // the leapfrog's half-step values, kept here so that a reordering of the
+  // table inside a step (at a neighbour-list build) carries them along
+  std::vector<Vec> v_half;            ///< [m/s]
+  std::vector<double> rho_half;       ///< [kg/m^3]
+  std::vector<double> e_half;         ///< [J/kg]
+  std::vector<double> h_half;         ///< [m]
   // constants
   std::vector<double> m;              ///< mass [kg] (per unit depth in 2D)
   std::vector<std::int64_t> material; ///< index into the deck's materials
@@ -64,6 +73,10 @@ struct Particles {
     f(FieldInfo{"energy_rate", "W/kg", Role::rate, false}, de_dt);
     f(FieldInfo{"smoothing_length_rate", "m/s", Role::rate, false}, dh_dt);
     f(FieldInfo{"failed", "-", Role::history, true}, failed);
+    f(FieldInfo{"velocity_half_step", "m/s", Role::stage, false}, v_half);
+    f(FieldInfo{"density_half_step", "kg/m^3", Role::stage, false}, rho_half);
+    f(FieldInfo{"specific_internal_energy_half_step", "J/kg", Role::stage, false}, e_half);
+    f(FieldInfo{"smoothing_length_half_step", "m", Role::stage, false}, h_half);
     f(FieldInfo{"mass", "kg", Role::constant, true}, m);
     f(FieldInfo{"material", "-", Role::constant, true}, material);
     f(FieldInfo{"id", "-", Role::constant, true}, id);
@@ -83,8 +96,13 @@ struct Particles {
   std::size_t size() const { return x.size(); }
   std::size_t real() const { return x.size() - ghosts; }
 
+  /// New rows start at zero (an Eigen vector's default is uninitialised).
   void resize(std::size_t n) {
-    for_each_field([n](const FieldInfo&, auto& field) { field.resize(n); });
+    for_each_field([n](const FieldInfo&, auto& field) {
+      using T = typename std::remove_reference_t<decltype(field)>::value_type;
+      if constexpr (std::is_arithmetic_v<T>) field.resize(n, T{0});
+      else field.resize(n, T::Zero());
+    });
   }
 
   /// Append one particle (set-up only); rates and derived fields start at zero.
@@ -98,13 +116,30 @@ struct Particles {
     dv_dt[i] = Vec::Zero(); drho_dt[i] = de_dt[i] = dh_dt[i] = 0.0;
   }
 
-  /// Reorder every field so that new particle k is old particle order[k].
-  void permute(const std::vector<std::size_t>& order) {
-    ghosts = 0;  // images refer to real particles by index: rebuild them after
-    for_each_field([&order](const FieldInfo&, auto& field) {
-      std::remove_reference_t<decltype(field)> moved(field.size());
-      for (std::size_t k = 0; k < order.size(); ++k) moved[k] = field[order[k]];
-      field.swap(moved);
+  /// Buffers of permute, one per field type, reused between calls (no
+  /// allocation once they have grown).
+  struct PermuteScratch {
+    std::vector<double> scalars;
+    std::vector<Vec> vectors;
+    std::vector<std::int64_t> labels;
+    std::vector<double>& of(const std::vector<double>&) { return scalars; }
+    std::vector<Vec>& of(const std::vector<Vec>&) { return vectors; }
+    std::vector<std::int64_t>& of(const std::vector<std::int64_t>&) { return labels; }
+  };
+
+  /// Reorder every field so that new particle k is old real particle
+  /// order[k] (a permutation of [0, real())). The images are dropped: they
+  /// refer to real particles by index, so the boundaries must make them anew.
+  void permute(const std::vector<std::size_t>& order, PermuteScratch& scratch) {
+    const std::size_t n = order.size();
+    ghosts = 0;
+    for_each_field([&](const FieldInfo&, auto& field) {
+      auto& moved = scratch.of(field);
+      moved.resize(n);
+#pragma omp parallel for schedule(static)
+      for (std::size_t k = 0; k < n; ++k) moved[k] = field[order[k]];
+      field.resize(n);
+      std::copy(moved.begin(), moved.end(), field.begin());
     });
   }
 };

@@ -63,7 +63,8 @@ struct Totals {
   double energy() const { return kinetic_energy + internal_energy; }
 };
 
-/// Conserved totals, summed serially in particle order (reproducible).
+/// Conserved totals, summed serially in the table's order (reproducible for
+/// any thread count; the order changes when the table is reordered).
 template <int Dim>
 Totals<Dim> totals(const Particles<Dim>& p) {
   Totals<Dim> t;
@@ -76,8 +77,8 @@ Totals<Dim> totals(const Particles<Dim>& p) {
   return t;
 }
 
-/// The first particle whose state is not finite (or whose density is not
-/// positive), with the offending field; nullopt when all are sane.
+/// A particle whose state is not finite (or whose density is not positive),
+/// with the offending field.
 struct BadParticle {
   std::size_t index;
   std::string field;
@@ -101,14 +102,17 @@ std::optional<BadParticle> bad_field(const Particles<Dim>& p, std::size_t i) {
 
 template <int Dim>
 std::optional<BadParticle> find_bad_particle(const Particles<Dim>& p) {
-  // The smallest bad index, found on all threads (min: thread-independent).
+  // The bad particle with the smallest id, found on all threads (min:
+  // thread-independent; by id, so the report does not depend on where the
+  // reordering of the table has put the particle).
   const std::size_t n = p.real();
-  std::size_t first = n;
+  std::int64_t first = std::numeric_limits<std::int64_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < n; ++i)
-    if (i < first && bad_field(p, i)) first = i;
-  if (first == n) return std::nullopt;
-  return bad_field(p, first);
+    if (p.id[i] < first && bad_field(p, i)) first = p.id[i];
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.id[i] == first) return bad_field(p, i);
+  return std::nullopt;
 }
 
 }  // namespace sph::physics

@@ -14,8 +14,11 @@ struct MonaghanViscosity {
 
   /// Pi_ij from v_ij . x_ij, |x_ij|^2, h_ij, c_i + c_j and rho_i + rho_j.
   double operator()(double vr, double r2, double h, double c_sum, double rho_sum) const {
-    const double mu = h * vr / (r2 + epsilon * h * h);        // eq. (7)
-    const double pi = (-alpha * 0.5 * c_sum * mu + beta * mu * mu) / (0.5 * rho_sum);  // eqs. (6), (8)
+    // one division for both denominators (the pair loop's hot path)
+    const double denominator = r2 + epsilon * h * h, rho_mean = 0.5 * rho_sum;
+    const double inverse = 1.0 / (denominator * rho_mean);
+    const double mu = h * vr * rho_mean * inverse;                                         // eq. (7)
+    const double pi = (-alpha * 0.5 * c_sum * mu + beta * mu * mu) * denominator * inverse;  // eqs. (6), (8)
     return vr < 0.0 ? pi : 0.0;
   }
 };

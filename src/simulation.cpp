@@ -91,6 +91,11 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   // (the first build included: the list starts invalid).
   boundaries_.update_images(p_);
   if (!neighbours_.valid_for(p_.x[0].data(), p_.size(), cutoff)) {
+    // Reorder the particles along a space-filling curve (cells of half the
+    // list radius) first: partners then sit close in memory and in the same
+    // block of the pair list (neighbour/pair_list.hpp).
+    neighbour::spatial_order<Dim>(p_.x[0].data(), p_.real(), 0.5 * (cutoff + neighbours_.skin()), order_, order_keys_);
+    p_.permute(order_, permute_scratch_);
     boundaries_.make_images(p_, cutoff + neighbours_.skin());
     neighbours_.rebuild(p_.x[0].data(), p_.size(), cutoff);
   }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "neighbour/spatial_order.hpp"
 #include "neighbour/verlet_list.hpp"
 #include "physics/boundaries.hpp"
 #include "physics/density.hpp"
@@ -96,6 +97,10 @@ class Simulation {
   physics::SmoothingLengthRule smoothing_rule_;
   physics::SummationDensity<Dim, Kernel, Symmetrisation> summation_;  ///< numerics.density = "summation"
   std::vector<double> rho_summed_;  ///< the last summation, real particles
+  // reordering along the space-filling curve at each list build
+  std::vector<std::size_t> order_;
+  std::vector<std::pair<std::uint64_t, std::size_t>> order_keys_;
+  typename physics::Particles<Dim>::PermuteScratch permute_scratch_;
   physics::Boundaries<Dim> boundaries_;
   physics::Leapfrog<Dim> integrator_;
   TimeShares shares_;

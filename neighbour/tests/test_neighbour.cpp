@@ -13,6 +13,23 @@ using namespace sph::neighbour;
 
 namespace {
 
+/// The pair slot s of remote slot r owned by row i.
+std::size_t slot_of_remote(const HalfPairList& l, std::size_t i, std::size_t r) {
+  return l.local_end[i] + (r - l.remote_begin[i]);
+}
+
+/// Every row lists its own block's partners first, then later blocks' only.
+void check_blocks(const HalfPairList& l) {
+  for (std::size_t i = 0; i < l.particles(); ++i) {
+    const std::size_t b = i / HalfPairList::block;
+    REQUIRE(l.local_end[i] >= l.row_begin[i]);
+    REQUIRE(l.local_end[i] <= l.row_begin[i + 1]);
+    for (std::size_t s = l.row_begin[i]; s < l.local_end[i]; ++s) REQUIRE(l.partner[s] / HalfPairList::block == b);
+    for (std::size_t s = l.local_end[i]; s < l.row_begin[i + 1]; ++s) REQUIRE(l.partner[s] / HalfPairList::block > b);
+    REQUIRE(l.remote_begin[i + 1] - l.remote_begin[i] == l.row_begin[i + 1] - l.local_end[i]);
+  }
+}
+
 std::set<std::pair<std::uint32_t, std::uint32_t>> pair_set(const HalfPairList& l) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> s;
   for (std::size_t i = 0; i < l.particles(); ++i)
@@ -46,10 +63,12 @@ void check_equal_to_brute_force(std::size_t n, double radius) {
     std::sort(a.begin(), a.end());
     REQUIRE(a == b);
   }
-  // the transpose lists, for each particle, exactly the slots naming it
+  check_blocks(l);
+  // the transpose lists, for each particle, exactly the remote slots naming it
   REQUIRE(l.col_begin == oracle.col_begin);
   for (std::size_t j = 0; j < n; ++j)
-    for (std::size_t k = l.col_begin[j]; k < l.col_begin[j + 1]; ++k) REQUIRE(l.partner[l.col_slot[k]] == j);
+    for (std::size_t k = l.col_begin[j]; k < l.col_begin[j + 1]; ++k)
+      REQUIRE(l.partner[slot_of_remote(l, l.col_owner[k], l.col_slot[k])] == j);
 }
 
 }  // namespace
@@ -60,17 +79,21 @@ TEST_CASE("kd-tree half list equals brute force in 1D and 2D", "[neighbour]") {
   check_equal_to_brute_force<3>(1000, 0.1);
 }
 
-TEST_CASE("transpose lists every slot once, owners ascending", "[neighbour]") {
-  auto x = random_points<2>(300, 7);
-  const auto l = brute_force_pairs<2>(x.data(), 300, 0.1);
-  std::vector<int> seen(l.pairs(), 0);
+TEST_CASE("transpose lists every remote slot once, owners ascending", "[neighbour]") {
+  const std::size_t n = 3000;  // several blocks of the list
+  auto x = random_points<2>(n, 7);
+  const auto l = brute_force_pairs<2>(x.data(), n, 0.04);
+  check_blocks(l);
+  REQUIRE(l.remote_pairs() > 0);
+  REQUIRE(l.remote_pairs() < l.pairs());
+  std::vector<int> seen(l.remote_pairs(), 0);
   for (std::size_t j = 0; j < l.particles(); ++j)
     for (std::size_t k = l.col_begin[j]; k < l.col_begin[j + 1]; ++k) {
-      const auto s = l.col_slot[k];
-      ++seen[s];
-      REQUIRE(l.partner[s] == j);
-      REQUIRE(s >= l.row_begin[l.col_owner[k]]);
-      REQUIRE(s < l.row_begin[l.col_owner[k] + 1]);
+      const std::size_t r = l.col_slot[k], i = l.col_owner[k];
+      ++seen[r];
+      REQUIRE(r >= l.remote_begin[i]);
+      REQUIRE(r < l.remote_begin[i + 1]);
+      REQUIRE(l.partner[slot_of_remote(l, i, r)] == j);
       if (k > l.col_begin[j]) REQUIRE(l.col_owner[k] > l.col_owner[k - 1]);
     }
   for (int c : seen) REQUIRE(c == 1);

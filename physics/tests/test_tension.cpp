@@ -56,11 +56,11 @@ TEST_CASE("artificial stress: R only in tension, and a repulsion that is 1 at th
   using K = physics::CubicSpline<2>;
   CHECK(stress.stress(1.0e9, 8930.0) == 0.0);
   CHECK(stress.stress(-1.0e9, 8930.0) == Approx(0.2 * 1.0e9 / (8930.0 * 8930.0)));
-  const double h = 2.0e-4;
-  CHECK(stress.repulsion<K>(0.5 * h, h) == Approx(1.0));
+  const double h = 2.0e-4, ref = stress.inverse_reference<K>();  // repulsion takes q = r/h
+  CHECK(stress.repulsion<K>(0.5, ref) == Approx(1.0));
   const double f = K::W(h, h) / K::W(0.5 * h, h);
-  CHECK(stress.repulsion<K>(h, h) == Approx(std::pow(f, 4)));
-  CHECK(stress.repulsion<K>(h, h) < 0.1);
-  CHECK(stress.repulsion<K>(2.0 * h, h) == 0.0);
-  CHECK(stress.repulsion<K>(0.25 * h, h) > 1.0);
+  CHECK(stress.repulsion<K>(1.0, ref) == Approx(std::pow(f, 4)));
+  CHECK(stress.repulsion<K>(1.0, ref) < 0.1);
+  CHECK(stress.repulsion<K>(2.0, ref) == 0.0);
+  CHECK(stress.repulsion<K>(0.25, ref) > 1.0);
 }

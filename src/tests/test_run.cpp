@@ -83,7 +83,8 @@ TEST_CASE("small impact conserves momentum to round-off and energy to 3e-4", "[r
       // Momentum: each pair's exchange is equal and opposite; measured drift
       // ~1e-16 relative. Bound 1e-13 of the initial momentum.
       CHECK((end.momentum - start.momentum).norm() < 1e-13 * start.momentum.norm());
-      CHECK(end.mass == start.mass);
+      // masses are constant; the sum's order changes when the table is reordered
+      CHECK(end.mass == Approx(start.mass).epsilon(1e-14));
       // Total energy: the semi-discrete equations conserve it exactly; the
       // leapfrog does to O(dt^2). Measured after 200 cycles (2026-12-13):
       // paper (Cu on Cu) 1.24e-4, volume (Cu on Al) 1.61e-4 relative; momentum
@@ -188,7 +189,9 @@ TEST_CASE("a non-finite state stops the run naming step, particle and field", "[
   const auto deck = driver::load_deck(small_impact_deck("paper"));
   driver::Simulation<2> sim(deck);
   run_steps(sim, 3);
-  sim.particles().e[0] = std::nan("");
+  auto& p = sim.particles();
+  const auto at = std::find(p.id.begin(), p.id.end(), 0) - p.id.begin();  // the table is reordered
+  p.e[static_cast<std::size_t>(at)] = std::nan("");
   try {
     sim.advance(sim.time_step());
     FAIL("no error");
