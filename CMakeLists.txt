@@ -14,7 +14,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# -fno-math-errno: the code never reads errno, and without it GCC will not
+# vectorise sqrt in the pair loop.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 option(SPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 if(SPH_NATIVE)
   add_compile_options(-march=native)

@@ -72,6 +72,12 @@ class VerletList {
   static constexpr double group_edge = 1.0;
   std::size_t groups() const { return groups_; }
 
+  /// The build queries the kd-tree once per run of consecutive points whose
+  /// bounding box is at most run_edge x R on every axis (at most max_run
+  /// points), then filters the candidates per point.
+  static constexpr double run_edge = 0.5;
+  static constexpr std::size_t max_run = 32;
+
   const HalfPairList& pairs() const { return list_; }
   double list_radius() const { return cutoff_built_ + skin_; }
   std::size_t builds() const { return builds_; }
@@ -80,6 +86,7 @@ class VerletList {
   bool still_valid(const double* x, std::size_t n, double cutoff) const;
   void assign_groups(std::size_t n, double radius);
   bool groups_valid(double cutoff, double d1) const;
+  void make_runs(std::size_t n, double edge);
 
   double skin_;
   bool bounded_displacement_ = false;
@@ -91,6 +98,8 @@ class VerletList {
   HalfPairList list_;
   std::vector<std::vector<Index>> partners_;                   ///< per-thread rows being built
   std::vector<std::vector<std::pair<Index, double>>> found_;   ///< per-thread query results
+  std::vector<std::vector<Index>> candidates_;                 ///< per-thread candidates of a run
+  std::vector<std::size_t> runs_;  ///< points [runs_[k], runs_[k+1]) share one kd-tree query
   // rule (b): group of each point at build time, and per (thread, group) the
   // bounds [Dmin, Dmax, xmin, xmax] (Dim each) filled by still_valid
   std::vector<Index> group_;
@@ -263,6 +272,27 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
 }
 
 template <int Dim>
+void VerletList<Dim>::make_runs(std::size_t n, double edge) {
+  // Greedy over the index order: a run grows while its bounding box stays
+  // within `edge` on every axis (and below max_run points). Points ordered
+  // along a space-filling curve give compact runs; any order is correct.
+  runs_.assign(1, 0);
+  double lo[Dim], hi[Dim];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* xi = &x_built_[Dim * i];
+    bool fits = i > runs_.back() && i - runs_.back() < max_run;
+    for (int a = 0; a < Dim && fits; ++a) fits = std::max(hi[a], xi[a]) - std::min(lo[a], xi[a]) <= edge;
+    if (!fits) {
+      if (i > 0) runs_.push_back(i);
+      for (int a = 0; a < Dim; ++a) lo[a] = hi[a] = xi[a];
+    } else {
+      for (int a = 0; a < Dim; ++a) lo[a] = std::min(lo[a], xi[a]), hi[a] = std::max(hi[a], xi[a]);
+    }
+  }
+  if (n > 0) runs_.push_back(n);
+}
+
+template <int Dim>
 void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   ++builds_;
   built_n_ = n;
@@ -272,32 +302,65 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   const double radius = cutoff + skin_;
   const double radius_sq = radius * radius;
   assign_groups(n, radius);
+  make_runs(n, run_edge * radius);
+  const std::size_t runs = runs_.size() - 1;
 
   list_.row_begin.assign(n + 1, 0);
   const int threads = omp_get_max_threads();
-  // Static schedule hands each thread one contiguous block of rows, in thread
+  // Static schedule hands each thread one contiguous block of runs, in thread
   // order, so concatenating the per-thread buffers gives rows in ascending i.
   // Per-thread buffers live across builds: regrowing them every build costs
   // page faults that serialise the threads.
   if (partners_.size() != static_cast<std::size_t>(threads)) {
     partners_.assign(threads, {});
     found_.assign(threads, {});
+    candidates_.assign(threads, {});
   }
   auto& partners = partners_;
 #pragma omp parallel num_threads(threads)
   {
-    auto& mine = partners[omp_get_thread_num()];
+    const int t = omp_get_thread_num();
+    auto& mine = partners[t];
     mine.clear();
-    auto& found = found_[omp_get_thread_num()];
+    auto& found = found_[t];
+    auto& candidates = candidates_[t];
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      tree_.within(&x_built_[Dim * i], radius_sq, found);
-      // Partners in the tree's traversal order: that order depends only on the
-      // tree and the query point, never on the thread count, so no sort.
-      std::size_t count = 0;
+    for (std::size_t run = 0; run < runs; ++run) {
+      // One kd-tree query per run, from the centre of the run's bounding box
+      // with the radius enlarged by its half-diagonal, then the exact radius
+      // for each point of the run.
+      const std::size_t first = runs_[run], last = runs_[run + 1];
+      double lo[Dim], hi[Dim], centre[Dim], half_diagonal_sq = 0.0;
+      for (int a = 0; a < Dim; ++a) lo[a] = hi[a] = x_built_[Dim * first + a];
+      for (std::size_t i = first + 1; i < last; ++i)
+        for (int a = 0; a < Dim; ++a)
+          lo[a] = std::min(lo[a], x_built_[Dim * i + a]), hi[a] = std::max(hi[a], x_built_[Dim * i + a]);
+      for (int a = 0; a < Dim; ++a) {
+        centre[a] = 0.5 * (lo[a] + hi[a]);
+        const double half = 0.5 * (hi[a] - lo[a]);
+        half_diagonal_sq += half * half;
+      }
+      const double reach = radius + std::sqrt(half_diagonal_sq) * (1.0 + 1e-12);
+      tree_.within(centre, reach * reach, found);
+      // Candidates in the tree's traversal order: that order depends only on
+      // the tree and the query, never on the thread count, so no sort.
+      candidates.clear();
       for (const auto& [j, r2] : found)
-        if (j > i) mine.push_back(j), ++count;
-      list_.row_begin[i + 1] = count;
+        if (j > first) candidates.push_back(j);
+      for (std::size_t i = first; i < last; ++i) {
+        const double* xi = &x_built_[Dim * i];
+        std::size_t count = 0;
+        for (const Index j : candidates) {
+          if (j <= i) continue;
+          double r2 = 0.0;
+          for (int a = 0; a < Dim; ++a) {
+            const double d = xi[a] - x_built_[Dim * j + a];
+            r2 += d * d;
+          }
+          if (r2 < radius_sq) mine.push_back(j), ++count;
+        }
+        list_.row_begin[i + 1] = count;
+      }
     }
   }
   for (std::size_t i = 0; i < n; ++i) list_.row_begin[i + 1] += list_.row_begin[i];

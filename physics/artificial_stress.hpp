@@ -26,13 +26,13 @@ struct ArtificialStress {
   double inverse_reference() const {
     return 1.0 / Kernel::shape(spacing_over_h);
   }
-  /// f_ij^n for a pair at q = r/h_ij, with inverse_reference() hoisted.
+  /// f_ij^n for a pair at q = r/h_ij, with inverse_reference() hoisted;
+  /// n in [1, 15] by its binary digits, without a loop (the pair loop is
+  /// vectorised).
   template <class Kernel>
   double repulsion(double q, double inverse_reference) const {
-    const double f = Kernel::shape(q) * inverse_reference;
-    double fn = f;
-    for (int k = 1; k < exponent; ++k) fn *= f;
-    return fn;
+    const double f = Kernel::shape(q) * inverse_reference, f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
+    return (exponent & 1 ? f : 1.0) * (exponent & 2 ? f2 : 1.0) * (exponent & 4 ? f4 : 1.0) * (exponent & 8 ? f8 : 1.0);
   }
 };
 

@@ -189,54 +189,69 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       volume_[k] = p.m[k] / p.rho[k];
       inv_h_[k] = 1.0 / p.h[k];
     }
-    // Phase 1: blocks of rows.
+    {  // Phase 1: blocks of rows (restrict pointers scoped to it).
+      // the state as plain arrays, so the pair loop does not reload their
+      // addresses after every store to an accumulator
+      const Vec* const __restrict x = p.x.data();
+      const Vec* const __restrict v = p.v.data();
+      const double* const __restrict rho = p.rho.data();
+      const double* const __restrict h = p.h.data();
+      const double* const __restrict c = p.sound_speed.data();
+      const double* const __restrict m = p.m.data();
+      const double* const __restrict volume = volume_.data();
+      const double* const __restrict stress = stress_.data();
+      const double* const __restrict inv_h = inv_h_.data();
+      const typename Form::Factors* const __restrict factors = factors_.data();
+      Terms* const __restrict accumulated = accumulated_.data();
+      Terms* const __restrict slots = slots_.data();
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t first = 0; first < n; first += block) {
-      const std::size_t last = std::min(first + block, n);
-      std::fill(accumulated_.begin() + first, accumulated_.begin() + std::min(first + block, all), Terms{Vec::Zero(), 0.0, 0.0});
-      for (std::size_t i = first; i < last; ++i) {
-        const Vec xi = p.x[i], vi = p.v[i];
-        const double rho_i = p.rho[i], hi = p.h[i], ci = p.sound_speed[i], mi = p.m[i], inv_hi = inv_h_[i];
-        const auto factors_i = factors_[i];
-        const double stress_i = stress_[i];
-        const double mi_over_rho_i = volume_[i];
-        Terms own{Vec::Zero(), 0.0, 0.0};
-        // The pair (i, j): adds i's terms to `own` and returns j's; false for a
-        // skin pair of the Verlet list (no interaction).
-        auto interact = [&](std::size_t j, Terms& other) {
-          const Vec x_ij = xi - p.x[j];
-          const double r2 = x_ij.squaredNorm();
-          const double hj = p.h[j];
-          const double reach = Kernel::support * std::max(hi, hj);
-          if (r2 >= reach * reach) return false;
-          const Vec v_ij = vi - p.v[j];
-          const double r = std::sqrt(r2);
-          const double h_ij = 0.5 * (hi + hj);
-          const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj, inv_hi, inv_h_[j]) * x_ij;  // grad_i W_ij
-          const double rho_j = p.rho[j], mj = p.m[j];
-          PairPressure pressure = Form::pair(factors_i, factors_[j]);  // P_i/rho_i^2 + P_j/rho_j^2 in (4)
-          if (stressed && stress_i + stress_[j] > 0.0) {  // off in most decks; zero unless a partner is in tension
-            const double fn = artificial_stress.template repulsion<Kernel>(r / h_ij, stress_reference);
-            const double ri = stress_i * fn, rj = stress_[j] * fn;
-            pressure = {pressure.momentum + ri + rj, pressure.work_i + ri, pressure.work_j + rj};
-          }
-          const double Pi_ij = viscosity(v_ij.dot(x_ij), r2, h_ij, ci + p.sound_speed[j], rho_i + rho_j);
-          const double sym = pressure.momentum + Pi_ij;
-          const double vgrad = v_ij.dot(grad_W);  // v_ij . grad_i W_ij = v_ji . grad_j W_ji
-          own.a -= (mj * sym) * grad_W;                          // eq. (4), i side
-          own.b += volume_[j] * vgrad;                           // eq. (3), i side
-          own.c += mj * (pressure.work_i + 0.5 * Pi_ij) * vgrad;   // eq. (5), i side
-          other.a = (mi * sym) * grad_W;                         // eq. (4), j side
-          other.b = mi_over_rho_i * vgrad;                       // eq. (3), j side
-          other.c = mi * (pressure.work_j + 0.5 * Pi_ij) * vgrad;  // eq. (5), j side
-          return true;
-        };
-        Terms other;
-        for (std::size_t s = row_begin[i]; s < local_end[i]; ++s)  // j in this block
-          if (interact(partner[s], other)) accumulated_[partner[s]].add(other);
-        for (std::size_t s = local_end[i], r = remote_begin[i]; s < row_begin[i + 1]; ++s, ++r)  // j in a later block
-          if (!interact(partner[s], slots_[r])) slots_[r] = Terms{Vec::Zero(), 0.0, 0.0};
-        accumulated_[i].add(own);
+      for (std::size_t first = 0; first < n; first += block) {
+        const std::size_t last = std::min(first + block, n);
+        std::fill(accumulated + first, accumulated + std::min(first + block, all), Terms{Vec::Zero(), 0.0, 0.0});
+        for (std::size_t i = first; i < last; ++i) {
+          const Vec xi = x[i], vi = v[i];
+          const double rho_i = rho[i], hi = h[i], ci = c[i], mi = m[i], inv_hi = inv_h[i];
+          const auto factors_i = factors[i];
+          const double stress_i = stress[i];
+          const double mi_over_rho_i = volume[i];
+          Terms own{Vec::Zero(), 0.0, 0.0};
+          // The pair (i, j): adds i's terms to `own` and returns j's; false for a
+          // skin pair of the Verlet list (no interaction).
+          auto interact = [&](std::size_t j, Terms& other) {
+            const Vec x_ij = xi - x[j];
+            const double r2 = x_ij.squaredNorm();
+            const double hj = h[j];
+            const double reach = Kernel::support * std::max(hi, hj);
+            if (r2 >= reach * reach) return false;
+            const Vec v_ij = vi - v[j];
+            const double r = std::sqrt(r2);
+            const double h_ij = 0.5 * (hi + hj);
+            const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj, inv_hi, inv_h[j]) * x_ij;  // grad_i W_ij
+            const double rho_j = rho[j], mj = m[j];
+            PairPressure pressure = Form::pair(factors_i, factors[j]);  // P_i/rho_i^2 + P_j/rho_j^2 in (4)
+            if (stressed && stress_i + stress[j] > 0.0) {  // off in most decks; zero unless a partner is in tension
+              const double fn = artificial_stress.template repulsion<Kernel>(r / h_ij, stress_reference);
+              const double ri = stress_i * fn, rj = stress[j] * fn;
+              pressure = {pressure.momentum + ri + rj, pressure.work_i + ri, pressure.work_j + rj};
+            }
+            const double Pi_ij = viscosity(v_ij.dot(x_ij), r2, h_ij, ci + c[j], rho_i + rho_j);
+            const double sym = pressure.momentum + Pi_ij;
+            const double vgrad = v_ij.dot(grad_W);  // v_ij . grad_i W_ij = v_ji . grad_j W_ji
+            own.a -= (mj * sym) * grad_W;                          // eq. (4), i side
+            own.b += volume[j] * vgrad;                           // eq. (3), i side
+            own.c += mj * (pressure.work_i + 0.5 * Pi_ij) * vgrad;   // eq. (5), i side
+            other.a = (mi * sym) * grad_W;                         // eq. (4), j side
+            other.b = mi_over_rho_i * vgrad;                       // eq. (3), j side
+            other.c = mi * (pressure.work_j + 0.5 * Pi_ij) * vgrad;  // eq. (5), j side
+            return true;
+          };
+          Terms other;
+          for (std::size_t s = row_begin[i]; s < local_end[i]; ++s)  // j in this block
+            if (interact(partner[s], other)) accumulated[partner[s]].add(other);
+          for (std::size_t s = local_end[i], r = remote_begin[i]; s < row_begin[i + 1]; ++s, ++r)  // j in a later block
+            if (!interact(partner[s], slots[r])) slots[r] = Terms{Vec::Zero(), 0.0, 0.0};
+          accumulated[i].add(own);
+        }
       }
     }
     // Phase 2: remote slots by column (implicit barrier above).

@@ -5,6 +5,7 @@
 //                              0,                       q >= 2 },  q = r/h,
 // with sigma_1 = 2/3, sigma_2 = 10/(7 pi), sigma_3 = 1/pi, so that the
 // integral of W over all space is 1 in each dimension.
+#include <algorithm>
 #include <cmath>
 
 namespace sph::physics {
@@ -51,18 +52,17 @@ struct CubicSpline : RadialKernel<CubicSpline<Dim>, Dim> {
   static constexpr double pi = 3.14159265358979323846;
   static constexpr double sigma = Dim == 1 ? 2.0 / 3.0 : Dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
 
+  // Written with selects, not early returns, so that the pair loop vectorises.
   /// Shape w(q): W(r, h) = norm(h) w(r/h).
   static double shape(double q) {
-    if (q >= 2.0) return 0.0;
-    const double s = 2.0 - q;
+    const double s = std::max(2.0 - q, 0.0);  // 0 beyond the support
     return q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * s * s * s;
   }
   /// (1/q) dw/dq, so that (1/r) dW/dr = norm(h)/h^2 (1/q) dw/dq. `inv_q` = 1/q
   /// is read only where q >= 1 (the pair loop passes it without a division
   /// of its own); the inner branch is finite at q = 0.
   static double shape_gradient(double q, double inv_q) {
-    if (q >= 2.0) return 0.0;
-    const double s = 2.0 - q;
+    const double s = std::max(2.0 - q, 0.0);
     return q < 1.0 ? -3.0 + 2.25 * q : -0.75 * s * s * inv_q;
   }
 };
@@ -85,14 +85,12 @@ struct WendlandC2 : RadialKernel<WendlandC2<Dim>, Dim> {
 
   /// Shape w(q) = (1 - q/2)^4 (1 + 2q): W(r, h) = norm(h) w(r/h).
   static double shape(double q) {
-    if (q >= 2.0) return 0.0;
-    const double u = 1.0 - 0.5 * q, u2 = u * u;
+    const double u = std::max(1.0 - 0.5 * q, 0.0), u2 = u * u;  // 0 beyond the support
     return u2 * u2 * (1.0 + 2.0 * q);
   }
   /// (1/q) dw/dq = -5 (1 - q/2)^3, finite at q = 0 (inv_q unused).
   static double shape_gradient(double q, double /*inv_q*/) {
-    if (q >= 2.0) return 0.0;
-    const double u = 1.0 - 0.5 * q;
+    const double u = std::max(1.0 - 0.5 * q, 0.0);
     return -5.0 * u * u * u;
   }
 };
