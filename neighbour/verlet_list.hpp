@@ -99,6 +99,7 @@ class VerletList {
   std::vector<std::vector<Index>> partners_;                   ///< per-thread rows being built
   std::vector<std::vector<std::pair<Index, double>>> found_;   ///< per-thread query results
   std::vector<std::vector<Index>> candidates_;                 ///< per-thread candidates of a run
+  std::vector<std::vector<double>> near_;                      ///< per-thread: their coordinates
   std::vector<std::size_t> runs_;  ///< points [runs_[k], runs_[k+1]) share one kd-tree query
   // rule (b): group of each point at build time, and per (thread, group) the
   // bounds [Dmin, Dmax, xmin, xmax] (Dim each) filled by still_valid
@@ -315,6 +316,7 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
     partners_.assign(threads, {});
     found_.assign(threads, {});
     candidates_.assign(threads, {});
+    near_.assign(threads, {});
   }
   auto& partners = partners_;
 #pragma omp parallel num_threads(threads)
@@ -324,6 +326,7 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
     mine.clear();
     auto& found = found_[t];
     auto& candidates = candidates_[t];
+    auto& near = near_[t];
 #pragma omp for schedule(static)
     for (std::size_t run = 0; run < runs; ++run) {
       // One kd-tree query per run, from the centre of the run's bounding box
@@ -347,19 +350,28 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
       candidates.clear();
       for (const auto& [j, r2] : found)
         if (j > first) candidates.push_back(j);
+      const std::size_t m = candidates.size();
+      near.resize(Dim * m);  // their coordinates, contiguous
+      for (std::size_t k = 0; k < m; ++k)
+        for (int a = 0; a < Dim; ++a) near[Dim * k + a] = x_built_[Dim * candidates[k] + a];
       for (std::size_t i = first; i < last; ++i) {
         const double* xi = &x_built_[Dim * i];
-        std::size_t count = 0;
-        for (const Index j : candidates) {
-          if (j <= i) continue;
+        // Branch-free filter: every candidate is written, and the end moves
+        // past it only when it is a partner.
+        std::size_t end = mine.size();
+        mine.resize(end + m);
+        const std::size_t start = end;
+        for (std::size_t k = 0; k < m; ++k) {
           double r2 = 0.0;
           for (int a = 0; a < Dim; ++a) {
-            const double d = xi[a] - x_built_[Dim * j + a];
+            const double d = xi[a] - near[Dim * k + a];
             r2 += d * d;
           }
-          if (r2 < radius_sq) mine.push_back(j), ++count;
+          mine[end] = candidates[k];
+          end += (candidates[k] > i) & (r2 < radius_sq);
         }
-        list_.row_begin[i + 1] = count;
+        mine.resize(end);
+        list_.row_begin[i + 1] = end - start;
       }
     }
   }
