@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include <parallel/algorithm>
+
 namespace sph::neighbour {
 
 /// Interleave the low `bits` bits of each of the Dim cell coordinates.
@@ -44,7 +46,9 @@ void spatial_order(const double* x, std::size_t n, double cell, std::vector<std:
     }
     keyed[i] = {morton_key<Dim>(c), i};
   }
-  std::sort(keyed.begin(), keyed.end());
+  // on all threads (libstdc++'s parallel mode); the (key, index) pairs are
+  // distinct, so the sorted order is the same for any thread count
+  __gnu_parallel::sort(keyed.begin(), keyed.end());
   order.resize(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
 }

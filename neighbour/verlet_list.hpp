@@ -27,6 +27,7 @@
 #include <vector>
 
 #include <omp.h>
+#include <parallel/algorithm>
 
 #include "neighbour/kdtree.hpp"
 #include "neighbour/pair_list.hpp"
@@ -253,6 +254,7 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
   for (int a = 0; a < Dim; ++a)
     cells[a] = edge > 0.0 ? static_cast<std::uint64_t>((hi[a] - lo[a]) / edge) + 1 : 1;
   keys_.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t key = 0;
     for (int a = Dim - 1; a >= 0; --a) {
@@ -264,10 +266,11 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
   }
   auto& unique = group_key_;
   unique = keys_;
-  std::sort(unique.begin(), unique.end());
+  __gnu_parallel::sort(unique.begin(), unique.end());  // on all threads; keys: same result for any count
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
   groups_ = unique.size();
   group_.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     group_[i] = static_cast<Index>(std::lower_bound(unique.begin(), unique.end(), keys_[i]) - unique.begin());
 }
@@ -376,9 +379,13 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
     }
   }
   for (std::size_t i = 0; i < n; ++i) list_.row_begin[i + 1] += list_.row_begin[i];
-  list_.partner.clear();
-  list_.partner.reserve(list_.row_begin[n]);
-  for (const auto& part : partners) list_.partner.insert(list_.partner.end(), part.begin(), part.end());
+  // concatenate the threads' rows, each thread copying its own
+  list_.partner.resize(list_.row_begin[n]);
+  std::vector<std::size_t> offset(partners.size() + 1, 0);
+  for (std::size_t t = 0; t < partners.size(); ++t) offset[t + 1] = offset[t] + partners[t].size();
+#pragma omp parallel for schedule(static, 1) num_threads(threads)
+  for (int t = 0; t < threads; ++t)
+    std::copy(partners[t].begin(), partners[t].end(), list_.partner.begin() + static_cast<std::ptrdiff_t>(offset[t]));
   list_.finish();
 }
 
