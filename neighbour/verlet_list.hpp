@@ -75,9 +75,11 @@ class VerletList {
 
   /// The build queries the kd-tree once per run of consecutive points whose
   /// bounding box is at most run_edge x R on every axis (at most max_run
-  /// points), then filters the candidates per point.
-  static constexpr double run_edge = 0.5;
-  static constexpr std::size_t max_run = 32;
+  /// points), then filters the candidates per point. Cu/Al benchmark, one
+  /// build on 2 threads, queries and filter: edge 0.35 10.1 ms, 0.5 6.0 ms,
+  /// 1.0 3.0 ms, 2.0 (128 points) 4.0 ms.
+  static constexpr double run_edge = 1.0;
+  static constexpr std::size_t max_run = 64;
 
   const HalfPairList& pairs() const { return list_; }
   double list_radius() const { return cutoff_built_ + skin_; }
