@@ -89,6 +89,12 @@ class VerletList {
   bool still_valid(const double* x, std::size_t n, double cutoff) const;
   void assign_groups(std::size_t n, double radius);
   bool groups_valid(double cutoff, double d1) const;
+  /// The group of cell key k, or no_group for an empty cell.
+  std::size_t group_of_cell(std::uint64_t k) const {
+    if (!cell_group_.empty()) return cell_group_[k] == static_cast<Index>(no_group) ? no_group : cell_group_[k];
+    const auto it = std::lower_bound(group_key_.begin(), group_key_.end(), k);
+    return it != group_key_.end() && *it == k ? static_cast<std::size_t>(it - group_key_.begin()) : no_group;
+  }
   void make_runs(std::size_t n, double edge);
 
   double skin_;
@@ -109,6 +115,12 @@ class VerletList {
   std::vector<Index> group_;
   std::size_t groups_ = 0;
   std::vector<std::uint64_t> keys_, group_key_;  ///< per point; per group, ascending
+  /// cell key -> group, when the grid has at most dense_cells_max cells (else
+  /// a binary search in group_key_): the validity check looks up to 11^Dim
+  /// cells per group every cycle
+  std::vector<Index> cell_group_;
+  static constexpr std::uint64_t dense_cells_max = std::uint64_t{1} << 22;
+  static constexpr std::size_t no_group = static_cast<std::size_t>(-1);
   double group_cell_ = 0.0;                        ///< cell edge
   std::uint64_t group_cells_[Dim] = {};             ///< cells per axis
   mutable std::vector<double> bounds_;
@@ -214,9 +226,9 @@ bool VerletList<Dim>::groups_valid(double cutoff, double d1) const {
         k = k * group_cells_[a] + static_cast<std::uint64_t>(c);
       }
       if (inside && k >= group_key_[g]) {
-        const auto it = std::lower_bound(group_key_.begin(), group_key_.end(), k);
-        if (it != group_key_.end() && *it == k) {
-          const double* q = b + static_cast<std::size_t>(it - group_key_.begin()) * stride;
+        const std::size_t other = group_of_cell(k);
+        if (other != no_group) {
+          const double* q = b + other * stride;
           double gap_sq = 0.0, approach_sq = 0.0;
           for (int a = 0; a < Dim; ++a) {
             const double gap = std::max({0.0, q[2 * Dim + a] - p[3 * Dim + a], p[2 * Dim + a] - q[3 * Dim + a]});
@@ -271,6 +283,15 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
   __gnu_parallel::sort(unique.begin(), unique.end());  // on all threads; keys: same result for any count
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
   groups_ = unique.size();
+  // cell -> group as a dense table where the grid is small enough
+  std::uint64_t total = 1;
+  for (int a = 0; a < Dim; ++a) total = total > dense_cells_max / cells[a] ? dense_cells_max + 1 : total * cells[a];
+  if (total <= dense_cells_max) {
+    cell_group_.assign(total, static_cast<Index>(no_group));
+    for (std::size_t g = 0; g < groups_; ++g) cell_group_[unique[g]] = static_cast<Index>(g);
+  } else {
+    cell_group_.clear();
+  }
   group_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
