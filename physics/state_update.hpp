@@ -28,7 +28,9 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
     const bool cut = spall.active();
     std::visit(
         [&](const auto& eos) {
-#pragma omp parallel for schedule(static)
+          // dynamic: a material fills a contiguous stretch of the (Morton-
+          // ordered) table, so static halves would leave one thread idle
+#pragma omp parallel for schedule(dynamic, 512)
           for (std::size_t i = 0; i < n; ++i) {
             if (p.material[i] != static_cast<std::int64_t>(k)) continue;
             const EosState s = eos(p.rho[i], p.e[i]);
