@@ -41,12 +41,6 @@ struct HalfPairList {
   std::size_t particles() const { return row_begin.empty() ? 0 : row_begin.size() - 1; }
   std::size_t pairs() const { return partner.size(); }
   std::size_t remote_pairs() const { return remote_begin.empty() ? 0 : remote_begin.back(); }
-  /// The longest row.
-  std::size_t max_row() const {
-    std::size_t longest = 0;
-    for (std::size_t i = 0; i < particles(); ++i) longest = std::max(longest, row_begin[i + 1] - row_begin[i]);
-    return longest;
-  }
 
   /// After the rows are filled: order each row local-first (keeping the
   /// builder's order within each part), number the remote pairs and
