@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "neighbour/brute_force.hpp"
+#include "neighbour/spatial_order.hpp"
 #include "neighbour/verlet_list.hpp"
 
 using namespace sph::neighbour;
@@ -119,4 +120,28 @@ TEST_CASE("Verlet list with skin never misses a pair while particles move", "[ne
   // The skin must actually save work: far fewer builds than steps.
   CHECK(rebuilds < 60);
   CHECK(rebuilds > 5);
+}
+
+TEST_CASE("Morton order is a permutation that keeps neighbours close and does not depend on the input order",
+          "[neighbour][order]") {
+  const std::size_t n = 4000;
+  auto x = random_points<2>(n, 21);
+  std::vector<std::size_t> order;
+  std::vector<std::pair<std::uint64_t, std::size_t>> scratch;
+  spatial_order<2>(x.data(), n, 0.02, order, scratch);
+  std::vector<std::size_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < n; ++k) REQUIRE(sorted[k] == k);
+  // Reordered, the pairs within 0.03 mostly fall into one block of the list.
+  std::vector<double> y(2 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int a = 0; a < 2; ++a) y[2 * k + a] = x[2 * order[k] + a];
+  const auto before = brute_force_pairs<2>(x.data(), n, 0.03), after = brute_force_pairs<2>(y.data(), n, 0.03);
+  REQUIRE(before.pairs() == after.pairs());
+  CHECK(after.remote_pairs() < 0.35 * after.pairs());
+  CHECK(before.remote_pairs() > 0.8 * before.pairs());  // random order: most pairs cross blocks
+  // Ordering the reordered points again changes nothing (a point's key sets its place).
+  std::vector<std::size_t> again;
+  spatial_order<2>(y.data(), n, 0.02, again, scratch);
+  for (std::size_t k = 0; k < n; ++k) REQUIRE(again[k] == k);
 }

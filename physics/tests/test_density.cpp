@@ -46,11 +46,12 @@ std::vector<double> double_loop(const P2& p) {
 }
 
 template <class Symmetrisation>
-void check_against_double_loop() {
-  P2 p = lattice(3, 12, 0.3, true);
+void check_against_double_loop(int side) {
+  P2 p = lattice(3, side, 0.3, true);
   double h_max = 0;
   for (double h : p.h) h_max = std::max(h_max, h);
   const auto pairs = neighbour::brute_force_pairs<2>(p.x[0].data(), p.size(), 2.0 * h_max);
+  if (side > 30) REQUIRE(pairs.remote_pairs() > 0);  // several blocks of the list
   physics::SummationDensity<2, K, Symmetrisation> density;
   density.compute(p, pairs);
   const auto expected = double_loop<Symmetrisation>(p);
@@ -63,11 +64,13 @@ void check_against_double_loop() {
 }  // namespace
 
 TEST_CASE("summation density equals sum_j m_j W_ij + m_i W(0, h_i) (mean h)", "[physics][density]") {
-  check_against_double_loop<physics::MeanSmoothingLength>();
+  check_against_double_loop<physics::MeanSmoothingLength>(12);
+  check_against_double_loop<physics::MeanSmoothingLength>(40);  // 1 600 particles: local and remote pairs
 }
 
 TEST_CASE("summation density equals sum_j m_j W_ij + m_i W(0, h_i) (mean kernel)", "[physics][density]") {
-  check_against_double_loop<physics::MeanKernel>();
+  check_against_double_loop<physics::MeanKernel>(12);
+  check_against_double_loop<physics::MeanKernel>(40);
 }
 
 TEST_CASE("summation density of a uniform lattice interior is its density", "[physics][density]") {
@@ -86,8 +89,9 @@ TEST_CASE("summation density of a uniform lattice interior is its density", "[ph
 }
 
 TEST_CASE("summation density is bitwise the same on 1 and 2 threads", "[physics][density][threads]") {
-  P2 a = lattice(9, 12, 0.3, true), b = lattice(9, 12, 0.3, true);
+  P2 a = lattice(9, 40, 0.3, true), b = lattice(9, 40, 0.3, true);  // several blocks of the list
   const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.35);
+  REQUIRE(pairs.remote_pairs() > 0);
   physics::SummationDensity<2, K, physics::MeanSmoothingLength> density;
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);

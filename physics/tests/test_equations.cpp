@@ -19,15 +19,17 @@ using Vec = P2::Vec;
 
 namespace {
 
-/// A jittered 12 x 12 lattice with random velocities, densities and pressures;
-/// h varies between particles so that h_ij symmetrisation is exercised.
-P2 cloud(unsigned seed) {
+/// A jittered side x side lattice with random velocities, densities and
+/// pressures; h varies between particles so that h_ij symmetrisation is
+/// exercised. Past 512 particles the pair list has several blocks, so both
+/// local and remote pairs (neighbour/pair_list.hpp) are exercised.
+P2 cloud(unsigned seed, int side = 12) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   P2 p;
   const double dx = 0.1;
-  for (int i = 0; i < 12; ++i)
-    for (int j = 0; j < 12; ++j) {
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
       const Vec x(i * dx + 0.3 * dx * u(rng), j * dx + 0.3 * dx * u(rng));
       const Vec v(u(rng), u(rng));
       const double rho = 1.0 + 0.5 * u(rng);
@@ -93,11 +95,12 @@ void one_sided(const P2& p, const physics::MonaghanViscosity& visc, const physic
 }
 
 template <class Form, class Terms>
-void check_form(const physics::PressureTerms& options = {}) {
-  P2 p = cloud(5);
+void check_form(const physics::PressureTerms& options = {}, int side = 12) {
+  P2 p = cloud(5, side);
   double h_max = 0;
   for (double h : p.h) h_max = std::max(h_max, h);
   const auto pairs = neighbour::brute_force_pairs<2>(p.x[0].data(), p.size(), 2.0 * h_max);
+  if (side > 30) REQUIRE(pairs.remote_pairs() > 0);
   const physics::MonaghanViscosity visc{1.0, 0.5, 0.01};
   physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity, Form> rates;
   rates.compute(p, pairs, visc, options);
@@ -152,11 +155,15 @@ TEST_CASE("pair rates equal a one-sided double loop and conserve momentum and en
   SECTION("interface form with background pressure and artificial stress") {
     check_form<physics::InterfaceForm, InterfaceTerms>(tension);
   }
+  SECTION("volume form with artificial stress over 1 600 particles (four blocks: local and remote pairs)") {
+    check_form<physics::VolumeForm, VolumeTerms>(tension, 40);
+  }
 }
 
 TEST_CASE("pair rates are bitwise the same on 1 and 2 threads", "[physics][equations][threads]") {
-  P2 a = cloud(9), b = cloud(9);
+  P2 a = cloud(9, 40), b = cloud(9, 40);  // several blocks of the list
   const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.3);
+  REQUIRE(pairs.remote_pairs() > 0);
   physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity> rates;
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
