@@ -14,8 +14,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -fno-math-errno: the code never reads errno, and without it GCC will not
-# vectorise sqrt in the pair loop.
+# -fno-math-errno: the code never reads errno; sqrt in the pair loop is then
+# one instruction, without a branch to the library's errno path.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -fno-math-errno")
 option(SPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 if(SPH_NATIVE)

@@ -14,6 +14,15 @@
 
 namespace sph::neighbour {
 
+/// Lower and upper corners of points [first, last) of x (Dim interleaved
+/// doubles each); both 0 when the range is empty.
+template <int Dim>
+void bounding_box(const double* x, std::size_t first, std::size_t last, double (&lo)[Dim], double (&hi)[Dim]) {
+  for (int a = 0; a < Dim; ++a) lo[a] = hi[a] = first < last ? x[Dim * first + a] : 0.0;
+  for (std::size_t i = first; i < last; ++i)
+    for (int a = 0; a < Dim; ++a) lo[a] = std::min(lo[a], x[Dim * i + a]), hi[a] = std::max(hi[a], x[Dim * i + a]);
+}
+
 /// Interleave the low `bits` bits of each of the Dim cell coordinates.
 template <int Dim>
 std::uint64_t morton_key(const std::uint64_t (&cell)[Dim]) {
@@ -32,10 +41,8 @@ void spatial_order(const double* x, std::size_t n, double cell, std::vector<std:
                    std::vector<std::pair<std::uint64_t, std::size_t>>& keyed) {
   constexpr int bits = 64 / Dim;
   const std::uint64_t top = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
-  double lo[Dim];
-  for (int a = 0; a < Dim; ++a) lo[a] = n ? x[a] : 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < Dim; ++a) lo[a] = std::min(lo[a], x[Dim * i + a]);
+  double lo[Dim], hi[Dim];
+  bounding_box<Dim>(x, 0, n, lo, hi);
   keyed.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {

@@ -31,6 +31,7 @@
 
 #include "neighbour/kdtree.hpp"
 #include "neighbour/pair_list.hpp"
+#include "neighbour/spatial_order.hpp"
 
 namespace sph::neighbour {
 
@@ -256,12 +257,7 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
   // Cells of edge group_edge * R over the build positions' bounding box; each
   // occupied cell is one group, numbered in ascending cell key.
   double lo[Dim], hi[Dim];
-  for (int a = 0; a < Dim; ++a) lo[a] = hi[a] = n ? x_built_[a] : 0.0;
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < Dim; ++a) {
-      lo[a] = std::min(lo[a], x_built_[Dim * i + a]);
-      hi[a] = std::max(hi[a], x_built_[Dim * i + a]);
-    }
+  bounding_box<Dim>(x_built_.data(), 0, n, lo, hi);
   const double edge = group_edge * radius;
   group_cell_ = edge;
   std::uint64_t* cells = group_cells_;
@@ -360,10 +356,7 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
       // for each point of the run.
       const std::size_t first = runs_[run], last = runs_[run + 1];
       double lo[Dim], hi[Dim], centre[Dim], half_diagonal_sq = 0.0;
-      for (int a = 0; a < Dim; ++a) lo[a] = hi[a] = x_built_[Dim * first + a];
-      for (std::size_t i = first + 1; i < last; ++i)
-        for (int a = 0; a < Dim; ++a)
-          lo[a] = std::min(lo[a], x_built_[Dim * i + a]), hi[a] = std::max(hi[a], x_built_[Dim * i + a]);
+      bounding_box<Dim>(x_built_.data(), first, last, lo, hi);
       for (int a = 0; a < Dim; ++a) {
         centre[a] = 0.5 * (lo[a] + hi[a]);
         const double half = 0.5 * (hi[a] - lo[a]);

@@ -27,8 +27,7 @@ struct ArtificialStress {
     return 1.0 / Kernel::shape(spacing_over_h);
   }
   /// f_ij^n for a pair at q = r/h_ij, with inverse_reference() hoisted;
-  /// n in [1, 15] by its binary digits, without a loop (the pair loop is
-  /// vectorised).
+  /// n in [1, 15] by its binary digits, without a loop.
   template <class Kernel>
   double repulsion(double q, double inverse_reference) const {
     const double f = Kernel::shape(q) * inverse_reference, f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;

@@ -189,6 +189,9 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       volume_[k] = p.m[k] / p.rho[k];
       inv_h_[k] = 1.0 / p.h[k];
     }
+    // The block scheme is written out here and in physics/density.hpp: as a
+    // shared helper taking the row as a lambda it cost 6 % more instructions
+    // in this loop (callgrind, Cu/Al deck).
     {  // Phase 1: blocks of rows (restrict pointers scoped to it).
       // the state as plain arrays, so the pair loop does not reload their
       // addresses after every store to an accumulator

@@ -52,7 +52,7 @@ struct CubicSpline : RadialKernel<CubicSpline<Dim>, Dim> {
   static constexpr double pi = 3.14159265358979323846;
   static constexpr double sigma = Dim == 1 ? 2.0 / 3.0 : Dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
 
-  // Written with selects, not early returns, so that the pair loop vectorises.
+  // Written with selects, not early returns: no branch beyond the support.
   /// Shape w(q): W(r, h) = norm(h) w(r/h).
   static double shape(double q) {
     const double s = std::max(2.0 - q, 0.0);  // 0 beyond the support

@@ -105,15 +105,13 @@ struct Particles {
     });
   }
 
-  /// Append one particle (set-up only); rates and derived fields start at zero.
+  /// Append one particle (set-up only); the other fields start at zero (resize).
   void push_back(const Vec& pos, const Vec& vel, double density, double energy,
                  double smoothing_length, double mass, std::int64_t mat) {
     const std::size_t i = size();
     resize(i + 1);
     x[i] = pos; v[i] = vel; rho[i] = density; e[i] = energy; h[i] = smoothing_length;
     m[i] = mass; material[i] = mat; id[i] = static_cast<std::int64_t>(i);
-    pressure[i] = sound_speed[i] = failed[i] = 0.0;
-    dv_dt[i] = Vec::Zero(); drho_dt[i] = de_dt[i] = dh_dt[i] = 0.0;
   }
 
   /// Buffers of permute, one per field type, reused between calls (no
