@@ -27,11 +27,11 @@ struct ArtificialStress {
     return 1.0 / Kernel::shape(spacing_over_h);
   }
   /// f_ij^n for a pair at q = r/h_ij, with inverse_reference() hoisted;
-  /// n in [1, 15] by its binary digits, without a loop.
-  template <class Kernel>
-  double repulsion(double q, double inverse_reference) const {
-    const double f = Kernel::shape(q) * inverse_reference, f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
-    return (exponent & 1 ? f : 1.0) * (exponent & 2 ? f2 : 1.0) * (exponent & 4 ? f4 : 1.0) * (exponent & 8 ? f8 : 1.0);
+  /// n in [1, 15] by its binary digits, without a loop (T: physics/arithmetic.hpp).
+  template <class Kernel, class T>
+  T repulsion(T q, double inverse_reference) const {
+    const T one = 1.0, f = Kernel::shape(q) * inverse_reference, f2 = f * f, f4 = f2 * f2, f8 = f4 * f4;
+    return (exponent & 1 ? f : one) * (exponent & 2 ? f2 : one) * (exponent & 4 ? f4 : one) * (exponent & 8 ? f8 : one);
   }
 };
 

@@ -34,96 +34,10 @@
 
 #include "neighbour/pair_list.hpp"
 #include "physics/artificial_stress.hpp"
+#include "physics/pair_terms.hpp"
 #include "physics/particles.hpp"
 
 namespace sph::physics {
-
-/// Kernel symmetrisation for unequal h (shared/reference §8); both make
-/// grad_i W_ij = -grad_j W_ji, hence exact momentum conservation. grad_factor
-/// is (1/r) dW_ij/dr with one division (1/h_i, 1/h_j come hoisted per particle).
-/// (i) W_ij = W(r, (h_i + h_j)/2)  (Benz; used with constant h too)
-struct MeanSmoothingLength {
-  template <class Kernel>
-  static double grad_factor(double r, double hi, double hj, double /*inv_hi*/, double /*inv_hj*/) {
-    const double h = 0.5 * (hi + hj), d = std::max(r, h);
-    const double inverse = 1.0 / (h * d);  // 1/h = d inverse; 1/q = h/r = h h inverse wherever r >= h
-    return Kernel::gradient_factor(r * d * inverse, h * h * inverse, d * inverse);
-  }
-  template <class Kernel>
-  static double value(double r, double hi, double hj) {
-    return Kernel::W(r, 0.5 * (hi + hj));
-  }
-};
-/// (ii) W_ij = [W(r, h_i) + W(r, h_j)]/2  (Hernquist & Katz 1989)
-struct MeanKernel {
-  template <class Kernel>
-  static double grad_factor(double r, double hi, double hj, double inv_hi, double inv_hj) {
-    const double inv_r = 1.0 / std::max(r, std::min(hi, hj));  // exact wherever a kernel reads 1/q (r >= h)
-    return 0.5 * (Kernel::gradient_factor(r * inv_hi, hi * inv_r, inv_hi) +
-                  Kernel::gradient_factor(r * inv_hj, hj * inv_r, inv_hj));
-  }
-  template <class Kernel>
-  static double value(double r, double hi, double hj) {
-    return 0.5 * (Kernel::W(r, hi) + Kernel::W(r, hj));
-  }
-};
-
-/// Pressure terms of one pair. With the pair loop's masses they enter as
-///   (4) dv_i/dt -= m_j (momentum + Pi_ij) grad_i W_ij,  dv_j/dt += m_i (...) grad_i W_ij
-///   (5) de_i/dt += m_j (work_i + Pi_ij/2) v_ij.grad_i W_ij,  de_j/dt += m_i (work_j + Pi_ij/2) (...)
-/// and momentum = work_i + work_j, so every form conserves momentum and total
-/// energy exactly. Each form hoists what it can into per-particle factors
-/// (phase 0), so the pair function has no divisions by per-particle values.
-struct PairPressure {
-  double momentum, work_i, work_j;
-};
-
-/// Eqs. (4)-(5) as printed: P_i/rho_i^2 + P_j/rho_j^2.
-struct PaperForm {
-  struct Factors {
-    double p_over_rho2;
-  };
-  static Factors factors(double p, double rho, double /*m*/) { return {p / (rho * rho)}; }
-  static PairPressure pair(const Factors& i, const Factors& j) {
-    return {i.p_over_rho2 + j.p_over_rho2, i.p_over_rho2, j.p_over_rho2};
-  }
-};
-
-/// (P_i + P_j)/(rho_i rho_j): work_i = P_i/(rho_i rho_j) is P_i/rho_i^2 drho_i/dt of (3).
-struct VolumeForm {
-  struct Factors {
-    double p_over_rho, inv_rho;
-  };
-  static Factors factors(double p, double rho, double /*m*/) { return {p / rho, 1.0 / rho}; }
-  static PairPressure pair(const Factors& i, const Factors& j) {
-    const double work_i = i.p_over_rho * j.inv_rho, work_j = j.p_over_rho * i.inv_rho;
-    return {work_i + work_j, work_i, work_j};
-  }
-};
-
-/// Multi-phase form of Hu & Adams (JCP 213, 2006): the pair exchanges the
-/// inter-particle pressure P_ij = (rho_j P_i + rho_i P_j)/(rho_i + rho_j) over
-/// the "area" V_i^2 + V_j^2 (V = m/rho):
-///   m_i dv_i/dt = - sum_j (V_i^2 + V_j^2) P_ij grad_i W_ij.
-/// P_ij is the density-weighted interface pressure, the pressure at the
-/// point between i and j where dP/rho is continuous: in hydrostatic rest it
-/// sits on the linear profile P_c - rho g y even when i and j are on opposite
-/// sides of a density jump, where (P_i + P_j)/2 would carry the heavy fluid's
-/// 10x steeper gradient into the light one. Work split: m_i de_i = V_i^2 P_ij
-/// v_ij.grad W (and V_j^2 for j), which in a uniform fluid is the usual
-/// symmetric form. In the pair loop's units (times m_j, m_i):
-/// momentum = (V_i^2 + V_j^2) P_ij / (m_i m_j).
-struct InterfaceForm {
-  struct Factors {
-    double p, rho, v2_over_m, inv_m;  // v2_over_m = V^2/m = m/rho^2
-  };
-  static Factors factors(double p, double rho, double m) { return {p, rho, m / (rho * rho), 1.0 / m}; }
-  static PairPressure pair(const Factors& i, const Factors& j) {
-    const double p_ij = (j.rho * i.p + i.rho * j.p) / (i.rho + j.rho);
-    const double work_i = i.v2_over_m * j.inv_m * p_ij, work_j = j.v2_over_m * i.inv_m * p_ij;
-    return {work_i + work_j, work_i, work_j};
-  }
-};
 
 template <int Dim, class Kernel, class Viscosity, class Form = PaperForm, class Symmetrisation = MeanSmoothingLength>
 class PairRates {
@@ -141,23 +55,48 @@ class PairRates {
   void compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const Viscosity& viscosity,
                const PressureTerms& terms = {});
 
+ /// Whether compute() takes 8 partners per step (physics/pair_rows_avx512.cpp):
+  /// by default wherever this build and CPU can; off = the scalar rows.
+  bool vectorised() const { return vectorised_; }
+  void set_vectorised(bool on) { vectorised_ = on && has_vector_rows<Dim, Viscosity>() && vector_rows_supported(); }
+
  private:
-  /// The terms of one pair to add to dv/dt, (1/rho) drho/dt and de/dt.
-  struct Terms {
-    Vec a;
-    double b, c;
-    void add(const Terms& t) {
-      a += t.a;
-      b += t.b;
-      c += t.c;
-    }
-  };
+  using Terms = PairTerms<double, Dim>;
+  using Arrays = PairArrays<Dim, Form>;
+  /// Rows [first, last) of one block, one partner at a time.
+  static void scalar_rows(const Arrays& arrays, std::size_t first, std::size_t last, const Viscosity& viscosity,
+                          const PairStress& stress);
+
+  bool vectorised_ = has_vector_rows<Dim, Viscosity>() && vector_rows_supported();
   std::vector<Terms> slots_;        ///< j-side terms of the remote pairs
   std::vector<Terms> accumulated_;  ///< per particle: own rows and local pairs (images included)
   // per-particle factors hoisted out of the pair loop (images included)
-  std::vector<typename Form::Factors> factors_;
+  std::vector<typename Form::template Factors<double>> factors_;
   std::vector<double> volume_, stress_, inv_h_;
 };
+
+template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
+void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::scalar_rows(const Arrays& shared, std::size_t first,
+                                                                          std::size_t last, const Viscosity& viscosity,
+                                                                          const PairStress& stress) {
+  // a local copy and plain restrict pointers, so the loop does not reload the
+  // array addresses after every store to an accumulator
+  const Arrays arrays = shared;
+  Terms* const __restrict accumulated = arrays.accumulated;
+  Terms* const __restrict slots = arrays.slots;
+  const std::uint32_t* const __restrict partner = arrays.partner;
+  for (std::size_t i = first; i < last; ++i) {
+    const PairPoint<double, Dim, Form> point_i = arrays.point(i);
+    Terms own{}, other;
+    for (std::size_t s = arrays.row_begin[i]; s < arrays.local_end[i]; ++s)  // j in this block
+      if (pair_terms<Kernel, Symmetrisation>(point_i, arrays.point(partner[s]), viscosity, stress, own, other))
+        accumulated[partner[s]].add(other);
+    for (std::size_t s = arrays.local_end[i], r = arrays.remote_begin[i]; s < arrays.row_begin[i + 1]; ++s, ++r)
+      if (!pair_terms<Kernel, Symmetrisation>(point_i, arrays.point(partner[s]), viscosity, stress, own, slots[r]))
+        slots[r] = Terms{};  // j in a later block
+    accumulated[i].add(own);
+  }
+}
 
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
 void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
@@ -175,9 +114,26 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   const auto* remote_begin = pairs.remote_begin.data();
   const auto* partner = pairs.partner.data();
   const ArtificialStress& artificial_stress = terms.artificial_stress;
-  const bool stressed = artificial_stress.active();
-  const double stress_reference = stressed ? artificial_stress.template inverse_reference<Kernel>() : 0.0;
+  PairStress stress{artificial_stress, 0.0, artificial_stress.active()};
+  if (stress.active) stress.inverse_reference = artificial_stress.template inverse_reference<Kernel>();
   const std::size_t block = neighbour::HalfPairList::block;
+  static_assert(sizeof(Vec) == Dim * sizeof(double), "positions and velocities as Dim doubles each");
+  const Arrays arrays{reinterpret_cast<const double*>(p.x.data()),
+                      reinterpret_cast<const double*>(p.v.data()),
+                      p.rho.data(),
+                      p.h.data(),
+                      inv_h_.data(),
+                      p.sound_speed.data(),
+                      p.m.data(),
+                      volume_.data(),
+                      stress_.data(),
+                      factors_.data(),
+                      accumulated_.data(),
+                      slots_.data(),
+                      row_begin,
+                      local_end,
+                      remote_begin,
+                      partner};
 #pragma omp parallel
   {
     // Phase 0: per-particle factors, so the pair loop has no divisions by them.
@@ -192,70 +148,17 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
     // The block scheme is written out here and in physics/density.hpp: as a
     // shared helper taking the row as a lambda it cost 6 % more instructions
     // in this loop (callgrind, Cu/Al deck).
-    {  // Phase 1: blocks of rows (restrict pointers scoped to it).
-      // the state as plain arrays, so the pair loop does not reload their
-      // addresses after every store to an accumulator
-      const Vec* const __restrict x = p.x.data();
-      const Vec* const __restrict v = p.v.data();
-      const double* const __restrict rho = p.rho.data();
-      const double* const __restrict h = p.h.data();
-      const double* const __restrict c = p.sound_speed.data();
-      const double* const __restrict m = p.m.data();
-      const double* const __restrict volume = volume_.data();
-      const double* const __restrict stress = stress_.data();
-      const double* const __restrict inv_h = inv_h_.data();
-      const typename Form::Factors* const __restrict factors = factors_.data();
-      Terms* const __restrict accumulated = accumulated_.data();
-      Terms* const __restrict slots = slots_.data();
+    // Phase 1: blocks of rows.
 #pragma omp for schedule(dynamic, 1)
-      for (std::size_t first = 0; first < n; first += block) {
-        const std::size_t last = std::min(first + block, n);
-        std::fill(accumulated + first, accumulated + std::min(first + block, all), Terms{Vec::Zero(), 0.0, 0.0});
-        for (std::size_t i = first; i < last; ++i) {
-          const Vec xi = x[i], vi = v[i];
-          const double rho_i = rho[i], hi = h[i], ci = c[i], mi = m[i], inv_hi = inv_h[i];
-          const auto factors_i = factors[i];
-          const double stress_i = stress[i];
-          const double mi_over_rho_i = volume[i];
-          Terms own{Vec::Zero(), 0.0, 0.0};
-          // The pair (i, j): adds i's terms to `own` and returns j's; false for a
-          // skin pair of the Verlet list (no interaction).
-          auto interact = [&](std::size_t j, Terms& other) {
-            const Vec x_ij = xi - x[j];
-            const double r2 = x_ij.squaredNorm();
-            const double hj = h[j];
-            const double reach = Kernel::support * std::max(hi, hj);
-            if (r2 >= reach * reach) return false;
-            const Vec v_ij = vi - v[j];
-            const double r = std::sqrt(r2);
-            const double h_ij = 0.5 * (hi + hj);
-            const Vec grad_W = Symmetrisation::template grad_factor<Kernel>(r, hi, hj, inv_hi, inv_h[j]) * x_ij;  // grad_i W_ij
-            const double rho_j = rho[j], mj = m[j];
-            PairPressure pressure = Form::pair(factors_i, factors[j]);  // P_i/rho_i^2 + P_j/rho_j^2 in (4)
-            if (stressed && stress_i + stress[j] > 0.0) {  // off in most decks; zero unless a partner is in tension
-              const double fn = artificial_stress.template repulsion<Kernel>(r / h_ij, stress_reference);
-              const double ri = stress_i * fn, rj = stress[j] * fn;
-              pressure = {pressure.momentum + ri + rj, pressure.work_i + ri, pressure.work_j + rj};
-            }
-            const double Pi_ij = viscosity(v_ij.dot(x_ij), r2, h_ij, ci + c[j], rho_i + rho_j);
-            const double sym = pressure.momentum + Pi_ij;
-            const double vgrad = v_ij.dot(grad_W);  // v_ij . grad_i W_ij = v_ji . grad_j W_ji
-            own.a -= (mj * sym) * grad_W;                          // eq. (4), i side
-            own.b += volume[j] * vgrad;                           // eq. (3), i side
-            own.c += mj * (pressure.work_i + 0.5 * Pi_ij) * vgrad;   // eq. (5), i side
-            other.a = (mi * sym) * grad_W;                         // eq. (4), j side
-            other.b = mi_over_rho_i * vgrad;                       // eq. (3), j side
-            other.c = mi * (pressure.work_j + 0.5 * Pi_ij) * vgrad;  // eq. (5), j side
-            return true;
-          };
-          Terms other;
-          for (std::size_t s = row_begin[i]; s < local_end[i]; ++s)  // j in this block
-            if (interact(partner[s], other)) accumulated[partner[s]].add(other);
-          for (std::size_t s = local_end[i], r = remote_begin[i]; s < row_begin[i + 1]; ++s, ++r)  // j in a later block
-            if (!interact(partner[s], slots[r])) slots[r] = Terms{Vec::Zero(), 0.0, 0.0};
-          accumulated[i].add(own);
+    for (std::size_t first = 0; first < n; first += block) {
+      const std::size_t last = std::min(first + block, n);
+      std::fill(accumulated_.begin() + first, accumulated_.begin() + std::min(first + block, all), Terms{});
+      if constexpr (has_vector_rows<Dim, Viscosity>())
+        if (vectorised_) {
+          vector_rows<Dim, Kernel, Viscosity, Form, Symmetrisation>(arrays, first, last, viscosity, stress);
+          continue;
         }
-      }
+      scalar_rows(arrays, first, last, viscosity, stress);
     }
     // Phase 2: remote slots by column (implicit barrier above).
     const auto* col_begin = pairs.col_begin.data();
@@ -264,7 +167,7 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
     for (std::size_t j = 0; j < n; ++j) {
       Terms sum = accumulated_[j];
       for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) sum.add(slots_[col_slot[k]]);
-      p.dv_dt[j] = sum.a;
+      p.dv_dt[j] = Eigen::Map<const Vec>(sum.a);
       p.drho_dt[j] = p.rho[j] * sum.b;
       p.de_dt[j] = sum.c;
     }

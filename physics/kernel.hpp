@@ -8,12 +8,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/arithmetic.hpp"
+
 namespace sph::physics {
 
 /// x^n for a small positive n known at compile time.
-template <int N>
-double power(double x) {
-  double y = x;
+template <int N, class T>
+T power(T x) {
+  T y = x;
   for (int d = 1; d < N; ++d) y *= x;
   return y;
 }
@@ -40,8 +42,9 @@ struct RadialKernel {
     return gradient_factor(q, q >= 1.0 ? 1.0 / q : 0.0, 1.0 / h);
   }
   /// The same from q = r/h, 1/q (read only where q >= 1) and 1/h, without a
-  /// division: the form the pair loops use.
-  static double gradient_factor(double q, double inv_q, double inv_h) {
+  /// division: the form the pair loops use (T: physics/arithmetic.hpp).
+  template <class T>
+  static T gradient_factor(T q, T inv_q, T inv_h) {
     return K::sigma * power<Dim + 2>(inv_h) * K::shape_gradient(q, inv_q);
   }
 };
@@ -54,16 +57,18 @@ struct CubicSpline : RadialKernel<CubicSpline<Dim>, Dim> {
 
   // Written with selects, not early returns: no branch beyond the support.
   /// Shape w(q): W(r, h) = norm(h) w(r/h).
-  static double shape(double q) {
-    const double s = std::max(2.0 - q, 0.0);  // 0 beyond the support
-    return q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * s * s * s;
+  template <class T>
+  static T shape(T q) {
+    const T s = max(2.0 - q, 0.0);  // 0 beyond the support
+    return select(q < 1.0, 1.0 - 1.5 * q * q + 0.75 * q * q * q, 0.25 * s * s * s);
   }
   /// (1/q) dw/dq, so that (1/r) dW/dr = norm(h)/h^2 (1/q) dw/dq. `inv_q` = 1/q
   /// is read only where q >= 1 (the pair loop passes it without a division
   /// of its own); the inner branch is finite at q = 0.
-  static double shape_gradient(double q, double inv_q) {
-    const double s = std::max(2.0 - q, 0.0);
-    return q < 1.0 ? -3.0 + 2.25 * q : -0.75 * s * s * inv_q;
+  template <class T>
+  static T shape_gradient(T q, T inv_q) {
+    const T s = max(2.0 - q, 0.0);
+    return select(q < 1.0, -3.0 + 2.25 * q, -0.75 * s * s * inv_q);
   }
 };
 
@@ -84,13 +89,15 @@ struct WendlandC2 : RadialKernel<WendlandC2<Dim>, Dim> {
   static constexpr double sigma = Dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
 
   /// Shape w(q) = (1 - q/2)^4 (1 + 2q): W(r, h) = norm(h) w(r/h).
-  static double shape(double q) {
-    const double u = std::max(1.0 - 0.5 * q, 0.0), u2 = u * u;  // 0 beyond the support
+  template <class T>
+  static T shape(T q) {
+    const T u = max(1.0 - 0.5 * q, 0.0), u2 = u * u;  // 0 beyond the support
     return u2 * u2 * (1.0 + 2.0 * q);
   }
   /// (1/q) dw/dq = -5 (1 - q/2)^3, finite at q = 0 (inv_q unused).
-  static double shape_gradient(double q, double /*inv_q*/) {
-    const double u = std::max(1.0 - 0.5 * q, 0.0);
+  template <class T>
+  static T shape_gradient(T q, T /*inv_q*/) {
+    const T u = max(1.0 - 0.5 * q, 0.0);
     return -5.0 * u * u * u;
   }
 };

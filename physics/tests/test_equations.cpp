@@ -94,15 +94,34 @@ void one_sided(const P2& p, const physics::MonaghanViscosity& visc, const physic
     }
 }
 
+/// The pair rates' two kinds of rows: the scalar ones, and the 8-lane ones
+/// where this build and CPU have them (physics/pair_rows_avx512.cpp).
+std::vector<bool> row_kinds() {
+  if (physics::has_vector_rows<2, physics::MonaghanViscosity>() && physics::vector_rows_supported()) return {false, true};
+  WARN("the 8-lane (AVX-512) pair rows are not available here: only the scalar rows are tested");
+  return {false};
+}
+
+template <class Form, class Terms>
+void check_form(const physics::PressureTerms& options, int side, bool vectorised);
 template <class Form, class Terms>
 void check_form(const physics::PressureTerms& options = {}, int side = 12) {
+  for (const bool vectorised : row_kinds()) check_form<Form, Terms>(options, side, vectorised);
+}
+
+template <class Form, class Terms>
+void check_form(const physics::PressureTerms& options, int side, bool vectorised) {
+  INFO((vectorised ? "8-lane rows" : "scalar rows"));
   P2 p = cloud(5, side);
   double h_max = 0;
   for (double h : p.h) h_max = std::max(h_max, h);
+  // radius 2 h_max: the pairs beyond 2 max(h_i, h_j) are skin pairs
   const auto pairs = neighbour::brute_force_pairs<2>(p.x[0].data(), p.size(), 2.0 * h_max);
   if (side > 30) REQUIRE(pairs.remote_pairs() > 0);
   const physics::MonaghanViscosity visc{1.0, 0.5, 0.01};
   physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity, Form> rates;
+  rates.set_vectorised(vectorised);
+  REQUIRE(rates.vectorised() == vectorised);
   rates.compute(p, pairs, visc, options);
 
   std::vector<Vec> dv;
@@ -161,17 +180,62 @@ TEST_CASE("pair rates equal a one-sided double loop and conserve momentum and en
 }
 
 TEST_CASE("pair rates are bitwise the same on 1 and 2 threads", "[physics][equations][threads]") {
-  P2 a = cloud(9, 40), b = cloud(9, 40);  // several blocks of the list
-  const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.3);
-  REQUIRE(pairs.remote_pairs() > 0);
-  physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity> rates;
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-  rates.compute(a, pairs, physics::MonaghanViscosity{});
-  omp_set_num_threads(2);
-  rates.compute(b, pairs, physics::MonaghanViscosity{});
-  omp_set_num_threads(saved);
-  REQUIRE(std::memcmp(a.dv_dt.data(), b.dv_dt.data(), a.size() * sizeof(Vec)) == 0);
-  REQUIRE(std::memcmp(a.drho_dt.data(), b.drho_dt.data(), a.size() * sizeof(double)) == 0);
-  REQUIRE(std::memcmp(a.de_dt.data(), b.de_dt.data(), a.size() * sizeof(double)) == 0);
+  for (const bool vectorised : row_kinds()) {
+    INFO((vectorised ? "8-lane rows" : "scalar rows"));
+    P2 a = cloud(9, 40), b = cloud(9, 40);  // several blocks of the list
+    const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.3);
+    REQUIRE(pairs.remote_pairs() > 0);
+    physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity> rates;
+    rates.set_vectorised(vectorised);
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    rates.compute(a, pairs, physics::MonaghanViscosity{});
+    omp_set_num_threads(2);
+    rates.compute(b, pairs, physics::MonaghanViscosity{});
+    omp_set_num_threads(saved);
+    REQUIRE(std::memcmp(a.dv_dt.data(), b.dv_dt.data(), a.size() * sizeof(Vec)) == 0);
+    REQUIRE(std::memcmp(a.drho_dt.data(), b.drho_dt.data(), a.size() * sizeof(double)) == 0);
+    REQUIRE(std::memcmp(a.de_dt.data(), b.de_dt.data(), a.size() * sizeof(double)) == 0);
+  }
+}
+
+namespace {
+
+/// The 8-lane rows against the scalar rows for one choice of kernel and
+/// symmetrisation, on a cloud with unequal h, tension and skin pairs.
+template <class Kernel, class Symmetrisation>
+void check_rows_agree() {
+  P2 scalar = cloud(13, 40), vector = cloud(13, 40);
+  const auto pairs = neighbour::brute_force_pairs<2>(scalar.x[0].data(), scalar.size(), 0.3);
+  physics::PressureTerms tension;
+  tension.background_pressure = 1.1;
+  tension.artificial_stress.epsilon = 0.3;
+  physics::PairRates<2, Kernel, physics::MonaghanViscosity, physics::VolumeForm, Symmetrisation> rates;
+  rates.set_vectorised(false);
+  rates.compute(scalar, pairs, physics::MonaghanViscosity{}, tension);
+  rates.set_vectorised(true);
+  REQUIRE(rates.vectorised());
+  rates.compute(vector, pairs, physics::MonaghanViscosity{}, tension);
+  double scale_v = 0, scale_rho = 0, scale_e = 0;
+  for (std::size_t i = 0; i < scalar.size(); ++i) {
+    scale_v = std::max(scale_v, scalar.dv_dt[i].norm());
+    scale_rho = std::max(scale_rho, std::abs(scalar.drho_dt[i]));
+    scale_e = std::max(scale_e, std::abs(scalar.de_dt[i]));
+  }
+  REQUIRE(scale_v > 0.1);
+  for (std::size_t i = 0; i < scalar.size(); ++i) {
+    REQUIRE((vector.dv_dt[i] - scalar.dv_dt[i]).norm() < 1e-13 * scale_v);
+    REQUIRE(std::abs(vector.drho_dt[i] - scalar.drho_dt[i]) < 1e-13 * scale_rho);
+    REQUIRE(std::abs(vector.de_dt[i] - scalar.de_dt[i]) < 1e-13 * scale_e);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("8-lane pair rows agree with the scalar rows for every 2D kernel and symmetrisation", "[physics][equations]") {
+  if (row_kinds().size() < 2) return;  // warned: not available here
+  SECTION("cubic spline, mean h") { check_rows_agree<physics::CubicSpline<2>, physics::MeanSmoothingLength>(); }
+  SECTION("cubic spline, mean kernel") { check_rows_agree<physics::CubicSpline<2>, physics::MeanKernel>(); }
+  SECTION("Wendland C2, mean h") { check_rows_agree<physics::WendlandC2<2>, physics::MeanSmoothingLength>(); }
+  SECTION("Wendland C2, mean kernel") { check_rows_agree<physics::WendlandC2<2>, physics::MeanKernel>(); }
 }

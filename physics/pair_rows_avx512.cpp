@@ -1,0 +1,210 @@
+// The pair rows of PairRates (physics/equations.hpp) with 8 partners per
+// step: the same pair_terms (physics/pair_terms.hpp) with T = a pack of 8
+// doubles (physics/simd_avx512.hpp). Row i's partners j are taken 8 at a
+// time: their state is gathered, the pair terms computed in all lanes, i's
+// terms summed in the lanes and added once per row (in a fixed order), j's
+// added to their accumulators by gather-add-scatter (local pairs: the j of a
+// row are distinct, so no two lanes meet) or stored in the slots (remote
+// pairs). The lanes past a row's end get j = 0 at an infinite distance, so
+// they never interact.
+//
+// Built with -mavx512f -mavx512dq -mavx512vl (physics/CMakeLists.txt) and run
+// only where vector_rows_supported() says the CPU has them. Everything here
+// but the vector_rows instantiations is in an anonymous namespace, so no
+// inline function compiled for AVX-512 can stand in for the scalar build's
+// copy at link time.
+#include <cstddef>
+#include <cstdint>
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include "physics/simd_avx512.hpp"
+#include "physics/kernel.hpp"
+#include "physics/pair_terms.hpp"
+
+namespace sph::physics {
+
+namespace {
+
+using simd::D8;
+using simd::M8;
+
+/// field[stride * j] for the 8 partners j of `index`.
+D8 gather(const double* field, __m256i index_times_stride) {
+  alignas(32) int j[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(j), index_times_stride);
+  return D8(_mm512_setr_pd(field[j[0]], field[j[1]], field[j[2]], field[j[3]], field[j[4]], field[j[5]], field[j[6]], field[j[7]]));
+}
+
+/// A per-particle record of N doubles (the form's factors) for 8 partners.
+template <class Record, class PackRecord>
+PackRecord gather_record(const Record* records, __m256i index) {
+  constexpr int fields = sizeof(Record) / sizeof(double);
+  static_assert(sizeof(Record) == fields * sizeof(double) && sizeof(PackRecord) == fields * sizeof(D8),
+                "a record is its doubles, in order");
+  const __m256i scaled = _mm256_mullo_epi32(index, _mm256_set1_epi32(fields));
+  D8 lanes[fields];
+  for (int f = 0; f < fields; ++f) lanes[f] = gather(reinterpret_cast<const double*>(records) + f, scaled);
+  PackRecord pack;
+  std::memcpy(static_cast<void*>(&pack), lanes, sizeof pack);
+  return pack;
+}
+
+template <int Dim, class Form>
+struct Rows {
+  using Arrays = PairArrays<Dim, Form>;
+  using Terms = PairTerms<double, Dim>;
+  using PackTerms = PairTerms<D8, Dim>;
+  static constexpr int terms = Dim + 2;  // doubles per PairTerms
+  static_assert(sizeof(Terms) == terms * sizeof(double), "PairTerms is its doubles, in order");
+
+  /// Particle i, for the pair terms.
+  static PairPoint<double, Dim, Form> point(const Arrays& a, std::size_t i) {
+    PairPoint<double, Dim, Form> p;
+    for (int k = 0; k < Dim; ++k) {
+      p.x[k] = a.x[Dim * i + k];
+      p.v[k] = a.v[Dim * i + k];
+    }
+    p.rho = a.rho[i], p.h = a.h[i], p.inv_h = a.inv_h[i], p.sound_speed = a.sound_speed[i];
+    p.m = a.m[i], p.volume = a.volume[i], p.stress = a.stress[i], p.factors = a.factors[i];
+    return p;
+  }
+
+  /// The partners in `live` lanes of `index` (the others far away, j = 0).
+  static PairPoint<D8, Dim, Form> points(const Arrays& a, __m256i index, __mmask8 live) {
+    PairPoint<D8, Dim, Form> p;
+    const __m256i index_dim = _mm256_mullo_epi32(index, _mm256_set1_epi32(Dim));
+    const __m512d far = _mm512_set1_pd(std::numeric_limits<double>::infinity());
+    for (int k = 0; k < Dim; ++k) {
+      p.x[k] = D8(_mm512_mask_blend_pd(live, far, gather(a.x + k, index_dim).v));
+      p.v[k] = gather(a.v + k, index_dim);
+    }
+    p.rho = gather(a.rho, index), p.h = gather(a.h, index), p.inv_h = gather(a.inv_h, index);
+    p.sound_speed = gather(a.sound_speed, index), p.m = gather(a.m, index), p.volume = gather(a.volume, index);
+    p.stress = gather(a.stress, index);
+    p.factors = gather_record<typename Form::template Factors<double>, typename Form::template Factors<D8>>(a.factors, index);
+    return p;
+  }
+
+  /// j's terms of the 8 lanes as 8 records of PairTerms (4 doubles in 2D):
+  /// out[k] holds lanes 2k and 2k + 1, in memory order.
+  static void transpose(const PackTerms& t, __m512d (&out)[4]) {
+    static_assert(terms == 4, "records of 4 doubles (2D)");
+    const __m512i low = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), high = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+    const __m512d a_low = _mm512_permutex2var_pd(t.a[0].v, low, t.a[1].v);  // a0 a1 of lanes 0-3
+    const __m512d a_high = _mm512_permutex2var_pd(t.a[0].v, high, t.a[1].v);
+    const __m512d bc_low = _mm512_permutex2var_pd(t.b.v, low, t.c.v);  // b c of lanes 0-3
+    const __m512d bc_high = _mm512_permutex2var_pd(t.b.v, high, t.c.v);
+    const __m512i first = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), second = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+    out[0] = _mm512_permutex2var_pd(a_low, first, bc_low);
+    out[1] = _mm512_permutex2var_pd(a_low, second, bc_low);
+    out[2] = _mm512_permutex2var_pd(a_high, first, bc_high);
+    out[3] = _mm512_permutex2var_pd(a_high, second, bc_high);
+  }
+  /// Lane l's record of transpose()'s output.
+  static __m256d record(const __m512d (&records)[4], int l) {
+    return l % 2 ? _mm512_extractf64x4_pd(records[l / 2], 1) : _mm512_castpd512_pd256(records[l / 2]);
+  }
+
+  /// Up to `piece` list pairs of a row are sifted at a time (pass 1), so
+  /// that pass 2 runs over the interacting ones only.
+  static constexpr std::size_t piece = 64;
+
+  template <class Kernel, class Viscosity, class Symmetrisation>
+  static void run(const Arrays& arrays, std::size_t first, std::size_t last, const Viscosity& viscosity,
+                  const PairStress& stress) {
+    const Arrays a = arrays;  // a local copy: the stores below cannot change its pointers
+    double* const accumulated = reinterpret_cast<double*>(a.accumulated);
+    double* const slots = reinterpret_cast<double*>(a.slots);
+    const __m512i lane = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+    const __m512d far = _mm512_set1_pd(std::numeric_limits<double>::infinity());
+    // pass 1's output: partner and destination (its accumulator, or the
+    // pair's slot) of each interacting pair; 8 entries of slack for the
+    // full-width compressed stores
+    alignas(64) std::uint32_t near[piece + 8];
+    alignas(64) double* at[piece + 8];
+    for (std::size_t i = first; i < last; ++i) {
+      const PairPoint<double, Dim, Form> point_i = point(a, i);
+      const std::size_t row_end = a.row_begin[i + 1], local_end = a.local_end[i];
+      // remote pairs add into their slots, which start at 0
+      std::fill(slots + terms * a.remote_begin[i], slots + terms * (a.remote_begin[i] + row_end - local_end), 0.0);
+      // slot address of list position s >= local_end, as an integer: slots + terms (remote_begin + s - local_end)
+      const __m512i slot_base = _mm512_set1_epi64(static_cast<long long>(
+          reinterpret_cast<std::uintptr_t>(slots) + sizeof(Terms) * (a.remote_begin[i] - local_end)));
+      PackTerms own{};
+      for (std::size_t begin = a.row_begin[i]; begin < row_end; begin += piece) {
+        const std::size_t end = std::min(begin + piece, row_end);
+        // Pass 1: keep the partners within reach (r < support max(h_i, h_j)).
+        int count = 0;
+        for (std::size_t s = begin; s < end; s += 8) {
+          const int lanes = end - s >= 8 ? 8 : static_cast<int>(end - s);
+          const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1);
+          const __m256i j = _mm256_maskz_loadu_epi32(live, a.partner + s);
+          const __m256i j_dim = _mm256_mullo_epi32(j, _mm256_set1_epi32(Dim));
+          D8 r2 = 0.0;
+          for (int k = 0; k < Dim; ++k) {
+            const D8 x_ij = point_i.x[k] - D8(_mm512_mask_blend_pd(live, far, gather(a.x + k, j_dim).v));
+            r2 += x_ij * x_ij;
+          }
+          const D8 reach = Kernel::support * max(D8(point_i.h), gather(a.h, j));
+          const __mmask8 inside = (r2 < reach * reach).m;
+          const __m512i position = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(s)), lane);
+          const __mmask8 local = _mm512_cmplt_epu64_mask(position, _mm512_set1_epi64(static_cast<long long>(local_end)));
+          const __m512i to_accumulator = _mm512_add_epi64(
+              _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(accumulated))),
+              _mm512_slli_epi64(_mm512_cvtepu32_epi64(j), 5));  // + 32 j: sizeof(Terms) = 32
+          const __m512i to_slot = _mm512_add_epi64(slot_base, _mm512_slli_epi64(position, 5));
+          const __m512i to = _mm512_mask_blend_epi64(local, to_slot, to_accumulator);
+          _mm256_storeu_si256(reinterpret_cast<__m256i*>(near + count), _mm256_maskz_compress_epi32(inside, j));
+          _mm512_storeu_si512(at + count, _mm512_maskz_compress_epi64(inside, to));
+          count += __builtin_popcount(inside);
+        }
+        // Pass 2: the pair terms of the interacting pairs, 8 at a time.
+        for (int k = 0; k < count; k += 8) {
+          const int lanes = count - k >= 8 ? 8 : count - k;
+          const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1);
+          const __m256i j = _mm256_maskz_loadu_epi32(live, near + k);
+          PackTerms on_j;
+          pair_terms<Kernel, Symmetrisation>(point_i, points(a, j, live), viscosity, stress, own, on_j);
+          __m512d records[4];
+          transpose(on_j, records);
+          for (int l = 0; l < lanes; ++l)  // distinct destinations: the partners of a row differ
+            _mm256_storeu_pd(at[k + l], _mm256_add_pd(_mm256_loadu_pd(at[k + l]), record(records, l)));
+        }
+      }
+      double* const mine = accumulated + terms * i;
+      for (int k = 0; k < Dim; ++k) mine[k] += simd::sum(own.a[k]);
+      mine[Dim] += simd::sum(own.b);
+      mine[Dim + 1] += simd::sum(own.c);
+    }
+  }
+};
+
+}  // namespace
+
+template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
+void vector_rows(const PairArrays<Dim, Form>& arrays, std::size_t first, std::size_t last, const Viscosity& viscosity,
+                 const PairStress& stress) {
+  Rows<Dim, Form>::template run<Kernel, Viscosity, Symmetrisation>(arrays, first, last, viscosity, stress);
+}
+
+// Every 2D combination a PairRates can be built with.
+#define SPH_INSTANTIATE_ROWS(KERNEL, FORM, SYMMETRISATION)                                                           \
+  template void vector_rows<2, KERNEL, MonaghanViscosity, FORM, SYMMETRISATION>(                                \
+      const PairArrays<2, FORM>&, std::size_t, std::size_t, const MonaghanViscosity&, const PairStress&);
+SPH_INSTANTIATE_ROWS(CubicSpline<2>, PaperForm, MeanSmoothingLength)
+SPH_INSTANTIATE_ROWS(CubicSpline<2>, VolumeForm, MeanSmoothingLength)
+SPH_INSTANTIATE_ROWS(CubicSpline<2>, InterfaceForm, MeanSmoothingLength)
+SPH_INSTANTIATE_ROWS(CubicSpline<2>, PaperForm, MeanKernel)
+SPH_INSTANTIATE_ROWS(CubicSpline<2>, VolumeForm, MeanKernel)
+SPH_INSTANTIATE_ROWS(CubicSpline<2>, InterfaceForm, MeanKernel)
+SPH_INSTANTIATE_ROWS(WendlandC2<2>, PaperForm, MeanSmoothingLength)
+SPH_INSTANTIATE_ROWS(WendlandC2<2>, VolumeForm, MeanSmoothingLength)
+SPH_INSTANTIATE_ROWS(WendlandC2<2>, InterfaceForm, MeanSmoothingLength)
+SPH_INSTANTIATE_ROWS(WendlandC2<2>, PaperForm, MeanKernel)
+SPH_INSTANTIATE_ROWS(WendlandC2<2>, VolumeForm, MeanKernel)
+SPH_INSTANTIATE_ROWS(WendlandC2<2>, InterfaceForm, MeanKernel)
+#undef SPH_INSTANTIATE_ROWS
+
+}  // namespace sph::physics
