@@ -79,6 +79,12 @@ double Simulation<Dim, Kernel, Form, Symmetrisation>::interaction_radius() const
 }
 
 template <int Dim, class Kernel, class Form, class Symmetrisation>
+double Simulation<Dim, Kernel, Form, Symmetrisation>::remote_share() const {
+  const auto& pairs = neighbours_.pairs();
+  return pairs.pairs() ? static_cast<double>(pairs.remote_pairs()) / static_cast<double>(pairs.pairs()) : 0.0;
+}
+
+template <int Dim, class Kernel, class Form, class Symmetrisation>
 void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   const double t0 = omp_get_wtime();
   // With summation density the predicted rho is replaced below, and the EOS
@@ -93,11 +99,17 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   if (!neighbours_.valid_for(p_.x[0].data(), p_.size(), cutoff)) {
     // Reorder the particles along a space-filling curve (cells of half the
     // list radius) first: partners then sit close in memory and in the same
-    // block of the pair list (neighbour/pair_list.hpp).
-    neighbour::spatial_order<Dim>(p_.x[0].data(), p_.real(), 0.5 * (cutoff + neighbours_.skin()), order_, order_keys_);
-    p_.permute(order_, permute_scratch_);
+    // block of the pair list (neighbour/pair_list.hpp). Between builds the
+    // particles move less than a skin, so the order decays slowly: it is
+    // renewed once the share of remote pairs has grown by a quarter.
+    const bool reorder = remote_share_ordered_ < 0.0 || remote_share() > 1.25 * remote_share_ordered_;
+    if (reorder) {
+      neighbour::spatial_order<Dim>(p_.x[0].data(), p_.real(), 0.5 * (cutoff + neighbours_.skin()), order_, order_keys_);
+      p_.permute(order_, permute_scratch_);
+    }
     boundaries_.make_images(p_, cutoff + neighbours_.skin());
     neighbours_.rebuild(p_.x[0].data(), p_.size(), cutoff);
+    if (reorder) remote_share_ordered_ = remote_share();
   }
   if (summation) {  // rho from the particles, then the EOS (and cut-off) and the images follow
     summation_.compute(p_, neighbours_.pairs());

@@ -86,6 +86,8 @@ class Simulation {
 
  private:
   double interaction_radius() const;
+  /// Share of the list's pairs that cross blocks (neighbour/pair_list.hpp).
+  double remote_share() const;
   void check_state() const;
 
   Deck deck_;
@@ -101,6 +103,7 @@ class Simulation {
   std::vector<std::size_t> order_;
   std::vector<std::pair<std::uint64_t, std::size_t>> order_keys_;
   typename physics::Particles<Dim>::PermuteScratch permute_scratch_;
+  double remote_share_ordered_ = -1.0;  ///< remote_share() after the last reordering (< 0: none yet)
   physics::Boundaries<Dim> boundaries_;
   physics::Leapfrog<Dim> integrator_;
   TimeShares shares_;
