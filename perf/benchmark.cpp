@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
     std::printf("deck              %s\n", deck_file.c_str());
     std::printf("particles         %zu\n", r.particles);
     std::printf("threads           %d\n", omp_get_max_threads());
+    std::printf("pair rows         %s\n", r.vector_rows ? "8-lane (AVX-512)" : "scalar");
     std::printf("cycles            %ld (to t = %.4g s)\n", r.steps, r.time);
     std::printf("wall              %.3f s\n", wall);
     std::printf("cycles/s          %.2f\n", cps);

@@ -5,8 +5,12 @@
 //   (5) de_i/dt   = sum_j m_j (P_i/rho_i^2 + Pi_ij/2) v_ij . grad_i W_ij
 // with W_ij = W(|x_ij|, h_ij), h_ij = (h_i + h_j)/2, so grad_j W_ij = -grad_i W_ij
 // and the momentum exchange of every pair is exactly equal and opposite.
+// The terms of one pair are physics/pair_terms.hpp; this file sums them, with
+// scalar rows (one partner at a time) or, where the CPU has AVX-512, 8-lane
+// rows (physics/pair_rows_avx512.cpp) that run the same pair_terms on packs.
 //
-// The pressure terms come in three forms (a policy, chosen by the deck):
+// The pressure terms come in three forms (a policy, chosen by the deck;
+// defined in physics/pair_terms.hpp):
 //  - PaperForm: eqs. (4)-(5) as printed, P_i/rho_i^2 + P_j/rho_j^2;
 //  - VolumeForm: (P_i + P_j)/(rho_i rho_j) in (4) and P_i/(rho_i rho_j) in (5);
 //  - InterfaceForm: Hu & Adams' multi-phase form with a density-weighted

@@ -1,21 +1,28 @@
 // The pair rows of PairRates (physics/equations.hpp) with 8 partners per
 // step: the same pair_terms (physics/pair_terms.hpp) with T = a pack of 8
-// doubles (physics/simd_avx512.hpp). Row i's partners j are taken 8 at a
-// time: their state is gathered, the pair terms computed in all lanes, i's
-// terms summed in the lanes and added once per row (in a fixed order), j's
-// added to their accumulators by gather-add-scatter (local pairs: the j of a
-// row are distinct, so no two lanes meet) or stored in the slots (remote
-// pairs). The lanes past a row's end get j = 0 at an infinite distance, so
-// they never interact.
+// doubles (physics/simd_avx512.hpp). Each row is taken in pieces of up to 64
+// list pairs, in two passes:
+//  1. sift: 8 partners at a time, keep those within reach (r < support
+//     max(h_i, h_j)), with where their terms go: j's accumulator (local pair)
+//     or the pair's slot (remote pair, zeroed first);
+//  2. the pair terms of the kept pairs, 8 at a time; i's terms are summed in
+//     the lanes and added once per row (in a fixed order); j's are transposed
+//     to records and added at their destinations (distinct: the partners of
+//     a row differ, so no two lanes meet).
+// Lanes past the end get j = 0 at an infinite distance and never interact.
+// The sums are in an order fixed by the list alone: bitwise the same for any
+// thread count.
 //
 // Built with -mavx512f -mavx512dq -mavx512vl (physics/CMakeLists.txt) and run
-// only where vector_rows_supported() says the CPU has them. Everything here
-// but the vector_rows instantiations is in an anonymous namespace, so no
-// inline function compiled for AVX-512 can stand in for the scalar build's
-// copy at link time.
+// only where vector_rows_supported() says the CPU has them. Nothing compiled
+// here is also compiled in another file: the helpers are in an anonymous
+// namespace, and the templates instantiated here take D8, which no other file
+// uses (checked with nm: no weak symbol without D8 but vector_rows). So no
+// inline function compiled for AVX-512 can stand in for a scalar copy at link
+// time.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -30,7 +37,9 @@ namespace {
 using simd::D8;
 using simd::M8;
 
-/// field[stride * j] for the 8 partners j of `index`.
+/// field[stride * j] for the 8 partners j of `index`, by 8 scalar loads (a
+/// little faster than vgatherdpd on this Zen CPU, measured with
+/// sph_pair_benchmark).
 D8 gather(const double* field, __m256i index_times_stride) {
   alignas(32) int j[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(j), index_times_stride);
@@ -59,7 +68,9 @@ struct Rows {
   static constexpr int terms = Dim + 2;  // doubles per PairTerms
   static_assert(sizeof(Terms) == terms * sizeof(double), "PairTerms is its doubles, in order");
 
-  /// Particle i, for the pair terms.
+  /// Particle i, for the pair terms. (PairArrays::point does the same; a
+  /// copy here, because compiled for AVX-512 it must not become the inline
+  /// function the scalar build links.)
   static PairPoint<double, Dim, Form> point(const Arrays& a, std::size_t i) {
     PairPoint<double, Dim, Form> p;
     for (int k = 0; k < Dim; ++k) {

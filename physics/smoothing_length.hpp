@@ -4,7 +4,7 @@
 // two points of a cycle: rates() after the pair rates (for a rule that
 // integrates dh/dt with the other fields) and after_step() once the cycle is
 // done (for a rule that resets h directly). Pair terms stay antisymmetric in i
-// and j for any h (physics/equations.hpp, KernelSymmetrisation), so every rule
+// and j for any h (physics/pair_terms.hpp, MeanSmoothingLength/MeanKernel), so every rule
 // conserves momentum exactly. No rule adds grad-h terms, so energy
 // conservation with variable h is to the time-integration error plus the
 // O(dh) inconsistency of the symmetrised kernel (shared/reference §8).

@@ -10,7 +10,8 @@ template <int Dim>
 RunReport run_dim(const Deck& deck, const RunOptions& options) {
   return with_simulation<Dim>(deck, [&](auto& sim) {
     const auto r = sim.run(options);
-    return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().real(), r.shares, r.neighbour_builds, r.pairs};
+    return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().real(), r.shares, r.neighbour_builds, r.pairs,
+                     r.vector_rows};
   });
 }
 

@@ -12,6 +12,7 @@ struct RunReport {
   std::size_t particles = 0;
   TimeShares shares;
   std::size_t neighbour_builds = 0, pairs = 0;  ///< kd-tree list builds; pairs in the last list
+  bool vector_rows = false;                     ///< the pair rates ran the 8-lane rows
 };
 
 RunReport run_deck(const Deck& deck, const RunOptions& options);

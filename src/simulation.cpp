@@ -221,6 +221,7 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   result.shares = shares_;
   result.neighbour_builds = neighbours_.builds();
   result.pairs = neighbours_.pairs().pairs();
+  result.vector_rows = pair_rates_.vectorised();
 
   output::JsonObject summary;
   summary.set("deck", deck_.file.string());
@@ -238,6 +239,7 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
               result.wall_seconds > 0 ? result.steps * static_cast<double>(p_.real()) / result.wall_seconds : 0.0);
   summary.set("neighbour_builds", static_cast<long>(result.neighbour_builds));
   summary.set("pairs", static_cast<long>(result.pairs));
+  summary.set("pair_rows", std::string(result.vector_rows ? "8-lane (AVX-512)" : "scalar"));
   summary.set("snapshots", static_cast<long>(result.snapshots.size()));
   summary.set("boundary_images", static_cast<long>(p_.ghosts));
   summary.set("wall_reflections", static_cast<long>(wall_reflections_));

@@ -53,6 +53,7 @@ struct RunResult {
   TimeShares shares;
   std::size_t neighbour_builds = 0;
   std::size_t pairs = 0;
+  bool vector_rows = false;  ///< the pair rates ran the 8-lane rows (physics/pair_rows_avx512.cpp)
   physics::Totals<Dim> start, end;
   std::vector<std::filesystem::path> snapshots;
 };

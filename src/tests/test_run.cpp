@@ -236,7 +236,8 @@ TEST_CASE("a run writes a .pvd series of .vtu snapshots with every field, and su
   std::stringstream s;
   s << summary.rdbuf();
   for (const char* key : {"\"steps\": 60", "\"cycles_per_second\"", "\"threads\"", "\"particles\": 272",
-                          "\"wall_seconds\"", "\"momentum\"", "\"total_energy\"", "\"status\": \"completed\""}) {
+                          "\"wall_seconds\"", "\"momentum\"", "\"total_energy\"", "\"status\": \"completed\"",
+                          "\"pair_rows\""}) {
     INFO(key);
     CHECK(s.str().find(key) != std::string::npos);
   }
