@@ -135,10 +135,7 @@ void write_vtu(const std::filesystem::path& file, const Frame& frame) {
     writer->SetInputData(grid);
     writer->SetFileName(tmp.c_str());
     writer->SetDataModeToBinary();
-    writer->SetCompressorTypeToZLib();
-    // zlib's fastest level: a 16 272-particle Cu/Al snapshot takes 27 ms
-    // instead of 49 ms at VTK's default level, for files 1 % larger
-    writer->SetCompressionLevel(1);
+    writer->SetCompressorTypeToLZ4();  // see vtu_writer.hpp: the cheaper compressor
     const int ok = writer->Write();
     const unsigned long code = writer->GetErrorCode();
     if (ok == 0 || code != vtkErrorCode::NoError) {

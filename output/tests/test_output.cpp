@@ -119,7 +119,7 @@ void check_int_array(vtkUnstructuredGrid* grid, const char* name,
 
 }  // namespace
 
-TEST_CASE("2D frame round-trips through a binary, zlib-compressed .vtu", "[vtu]") {
+TEST_CASE("2D frame round-trips through a binary, LZ4-compressed .vtu", "[vtu]") {
   TempDir dir;
   const std::size_t n = 5;
   std::vector<double> pos, vel, rho;
@@ -179,7 +179,7 @@ TEST_CASE("2D frame round-trips through a binary, zlib-compressed .vtu", "[vtu]"
 
   const std::string text = slurp(file);
   CHECK(text.find("format=\"binary\"") != std::string::npos);
-  CHECK(text.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos);
+  CHECK(text.find("compressor=\"vtkLZ4DataCompressor\"") != std::string::npos);
   CHECK(text.find("AppendedData") == std::string::npos);
   CHECK(text.find("format=\"appended\"") == std::string::npos);
 }
