@@ -35,7 +35,6 @@ namespace sph::physics {
 namespace {
 
 using simd::D8;
-using simd::M8;
 
 /// field[stride * j] for the 8 partners j of `index`, by 8 scalar loads (a
 /// little faster than vgatherdpd on this Zen CPU, measured with
