@@ -118,8 +118,8 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   const auto* remote_begin = pairs.remote_begin.data();
   const auto* partner = pairs.partner.data();
   const ArtificialStress& artificial_stress = terms.artificial_stress;
-  PairStress stress{artificial_stress, 0.0, artificial_stress.active()};
-  if (stress.active) stress.inverse_reference = artificial_stress.template inverse_reference<Kernel>();
+  PairStress stress{artificial_stress, 0.0};
+  if (artificial_stress.active()) stress.inverse_reference = artificial_stress.template inverse_reference<Kernel>();
   const std::size_t block = neighbour::HalfPairList::block;
   static_assert(sizeof(Vec) == Dim * sizeof(double), "positions and velocities as Dim doubles each");
   const Arrays arrays{reinterpret_cast<const double*>(p.x.data()),

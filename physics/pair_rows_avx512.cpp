@@ -66,6 +66,8 @@ struct Rows {
   using PackTerms = PairTerms<D8, Dim>;
   static constexpr int terms = Dim + 2;  // doubles per PairTerms
   static_assert(sizeof(Terms) == terms * sizeof(double), "PairTerms is its doubles, in order");
+  static constexpr int terms_shift = 5;  // sizeof(Terms) = 1 << terms_shift bytes (2D)
+  static_assert(Dim != 2 || sizeof(Terms) == 1u << terms_shift, "32-byte records in 2D");
 
   /// Particle i, for the pair terms. (PairArrays::point does the same; a
   /// copy here, because compiled for AVX-512 it must not become the inline
@@ -81,13 +83,19 @@ struct Rows {
     return p;
   }
 
+  /// Coordinate k of the partners in `live` lanes (index_dim = Dim j); the
+  /// other lanes are infinitely far away, so they never interact.
+  static D8 position(const Arrays& a, __m256i index_dim, __mmask8 live, int k) {
+    return D8(_mm512_mask_blend_pd(live, _mm512_set1_pd(std::numeric_limits<double>::infinity()),
+                                   gather(a.x + k, index_dim).v));
+  }
+
   /// The partners in `live` lanes of `index` (the others far away, j = 0).
   static PairPoint<D8, Dim, Form> points(const Arrays& a, __m256i index, __mmask8 live) {
     PairPoint<D8, Dim, Form> p;
     const __m256i index_dim = _mm256_mullo_epi32(index, _mm256_set1_epi32(Dim));
-    const __m512d far = _mm512_set1_pd(std::numeric_limits<double>::infinity());
     for (int k = 0; k < Dim; ++k) {
-      p.x[k] = D8(_mm512_mask_blend_pd(live, far, gather(a.x + k, index_dim).v));
+      p.x[k] = position(a, index_dim, live, k);
       p.v[k] = gather(a.v + k, index_dim);
     }
     p.rho = gather(a.rho, index), p.h = gather(a.h, index), p.inv_h = gather(a.inv_h, index);
@@ -128,7 +136,6 @@ struct Rows {
     double* const accumulated = reinterpret_cast<double*>(a.accumulated);
     double* const slots = reinterpret_cast<double*>(a.slots);
     const __m512i lane = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
-    const __m512d far = _mm512_set1_pd(std::numeric_limits<double>::infinity());
     // pass 1's output: partner and destination (its accumulator, or the
     // pair's slot) of each interacting pair; 8 entries of slack for the
     // full-width compressed stores
@@ -154,17 +161,16 @@ struct Rows {
           const __m256i j_dim = _mm256_mullo_epi32(j, _mm256_set1_epi32(Dim));
           D8 r2 = 0.0;
           for (int k = 0; k < Dim; ++k) {
-            const D8 x_ij = point_i.x[k] - D8(_mm512_mask_blend_pd(live, far, gather(a.x + k, j_dim).v));
+            const D8 x_ij = point_i.x[k] - position(a, j_dim, live, k);
             r2 += x_ij * x_ij;
           }
-          const D8 reach = Kernel::support * max(D8(point_i.h), gather(a.h, j));
-          const __mmask8 inside = (r2 < reach * reach).m;
-          const __m512i position = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(s)), lane);
-          const __mmask8 local = _mm512_cmplt_epu64_mask(position, _mm512_set1_epi64(static_cast<long long>(local_end)));
+          const __mmask8 inside = within_reach<Kernel>(r2, D8(point_i.h), gather(a.h, j)).m;
+          const __m512i at_position = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(s)), lane);
+          const __mmask8 local = _mm512_cmplt_epu64_mask(at_position, _mm512_set1_epi64(static_cast<long long>(local_end)));
           const __m512i to_accumulator = _mm512_add_epi64(
               _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(accumulated))),
-              _mm512_slli_epi64(_mm512_cvtepu32_epi64(j), 5));  // + 32 j: sizeof(Terms) = 32
-          const __m512i to_slot = _mm512_add_epi64(slot_base, _mm512_slli_epi64(position, 5));
+              _mm512_slli_epi64(_mm512_cvtepu32_epi64(j), terms_shift));  // + sizeof(Terms) j
+          const __m512i to_slot = _mm512_add_epi64(slot_base, _mm512_slli_epi64(at_position, terms_shift));
           const __m512i to = _mm512_mask_blend_epi64(local, to_slot, to_accumulator);
           _mm256_storeu_si256(reinterpret_cast<__m256i*>(near + count), _mm256_maskz_compress_epi32(inside, j));
           _mm512_storeu_si512(at + count, _mm512_maskz_compress_epi64(inside, to));
@@ -203,18 +209,15 @@ void vector_rows(const PairArrays<Dim, Form>& arrays, std::size_t first, std::si
 #define SPH_INSTANTIATE_ROWS(KERNEL, FORM, SYMMETRISATION)                                                           \
   template void vector_rows<2, KERNEL, MonaghanViscosity, FORM, SYMMETRISATION>(                                \
       const PairArrays<2, FORM>&, std::size_t, std::size_t, const MonaghanViscosity&, const PairStress&);
-SPH_INSTANTIATE_ROWS(CubicSpline<2>, PaperForm, MeanSmoothingLength)
-SPH_INSTANTIATE_ROWS(CubicSpline<2>, VolumeForm, MeanSmoothingLength)
-SPH_INSTANTIATE_ROWS(CubicSpline<2>, InterfaceForm, MeanSmoothingLength)
-SPH_INSTANTIATE_ROWS(CubicSpline<2>, PaperForm, MeanKernel)
-SPH_INSTANTIATE_ROWS(CubicSpline<2>, VolumeForm, MeanKernel)
-SPH_INSTANTIATE_ROWS(CubicSpline<2>, InterfaceForm, MeanKernel)
-SPH_INSTANTIATE_ROWS(WendlandC2<2>, PaperForm, MeanSmoothingLength)
-SPH_INSTANTIATE_ROWS(WendlandC2<2>, VolumeForm, MeanSmoothingLength)
-SPH_INSTANTIATE_ROWS(WendlandC2<2>, InterfaceForm, MeanSmoothingLength)
-SPH_INSTANTIATE_ROWS(WendlandC2<2>, PaperForm, MeanKernel)
-SPH_INSTANTIATE_ROWS(WendlandC2<2>, VolumeForm, MeanKernel)
-SPH_INSTANTIATE_ROWS(WendlandC2<2>, InterfaceForm, MeanKernel)
+#define SPH_INSTANTIATE_FORMS(KERNEL, SYMMETRISATION)             \
+  SPH_INSTANTIATE_ROWS(KERNEL, PaperForm, SYMMETRISATION)         \
+  SPH_INSTANTIATE_ROWS(KERNEL, VolumeForm, SYMMETRISATION)        \
+  SPH_INSTANTIATE_ROWS(KERNEL, InterfaceForm, SYMMETRISATION)
+SPH_INSTANTIATE_FORMS(CubicSpline<2>, MeanSmoothingLength)
+SPH_INSTANTIATE_FORMS(CubicSpline<2>, MeanKernel)
+SPH_INSTANTIATE_FORMS(WendlandC2<2>, MeanSmoothingLength)
+SPH_INSTANTIATE_FORMS(WendlandC2<2>, MeanKernel)
+#undef SPH_INSTANTIATE_FORMS
 #undef SPH_INSTANTIATE_ROWS
 
 }  // namespace sph::physics

@@ -134,9 +134,16 @@ struct PairTerms {
 /// The artificial stress as the pair terms use it (physics/artificial_stress.hpp).
 struct PairStress {
   ArtificialStress model;
-  double inverse_reference = 0.0;  ///< model.inverse_reference<Kernel>()
-  bool active = false;
+  double inverse_reference = 0.0;  ///< model.inverse_reference<Kernel>() when model.active()
 };
+
+/// Whether a pair at squared distance r2 interacts: r < support max(h_i, h_j)
+/// (the list holds skin pairs beyond it).
+template <class Kernel, class T>
+auto within_reach(T r2, T hi, T hj) {
+  const T reach = Kernel::support * max(hi, hj);
+  return r2 < reach * reach;
+}
 
 /// The pair (i, j) (or i with a pack of partners): adds i's terms to `on_i`,
 /// sets j's in `on_j`, and returns where the pair interacts (r < support
@@ -151,8 +158,7 @@ template <class Kernel, class Symmetrisation, class Form, class Viscosity, int D
     x_ij[k] = i.x[k] - j.x[k];
     r2 += x_ij[k] * x_ij[k];
   }
-  const T reach = Kernel::support * max(T(i.h), j.h);
-  const auto inside = r2 < reach * reach;
+  const auto inside = within_reach<Kernel>(r2, T(i.h), j.h);
   if (!any(inside)) return inside;
   T v_ij[Dim], vr = 0.0;
   for (int k = 0; k < Dim; ++k) {
@@ -167,7 +173,7 @@ template <class Kernel, class Symmetrisation, class Form, class Viscosity, int D
     vgrad += v_ij[k] * grad_W[k];
   }
   PairPressure<T> pressure = Form::pair(i.factors, j.factors);  // P_i/rho_i^2 + P_j/rho_j^2 in (4)
-  if (stress.active && any(i.stress + j.stress > 0.0)) {  // off in most decks; zero unless a partner is in tension
+  if (stress.model.active() && any(i.stress + j.stress > 0.0)) {  // off in most decks; zero unless a partner is in tension
     const T fn = stress.model.template repulsion<Kernel>(r / h_ij, stress.inverse_reference);
     const T ri = i.stress * fn, rj = j.stress * fn;
     pressure = {pressure.momentum + ri + rj, pressure.work_i + ri, pressure.work_j + rj};
