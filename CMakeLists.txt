@@ -23,6 +23,17 @@ if(SPH_NATIVE)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Two files are compiled for AVX-512 where the compiler has it: the 8-lane
+# list filter (neighbour/candidate_filter_avx512.cpp) and pair rows
+# (physics/pair_rows_avx512.cpp). The program asks the CPU before it uses
+# them and runs the scalar code elsewhere.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512vl" SPH_COMPILER_HAS_AVX512)
+option(SPH_AVX512 "Build the AVX-512 list filter and pair rows" ${SPH_COMPILER_HAS_AVX512})
+# (GCC 12's avx512fintrin.h trips -Wmaybe-uninitialized on its own
+# _mm512_undefined_pd, GCC bug 105593: silenced for these files.)
+set(SPH_AVX512_FLAGS -mavx512f -mavx512dq -mavx512vl -Wno-uninitialized -Wno-maybe-uninitialized)
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -43,24 +43,21 @@ struct HalfPairList {
   std::size_t remote_pairs() const { return remote_begin.empty() ? 0 : remote_begin.back(); }
 
   /// After the rows are filled: order each row local-first (keeping the
-  /// builder's order within each part), number the remote pairs and
-  /// transpose them (deterministic counting sort).
+  /// builder's order within each part), then finish_local_first().
   void finish();
+  /// After the rows are filled local-first and local_end is set: number the
+  /// remote pairs and transpose them (deterministic counting sort).
+  void finish_local_first();
 };
 
 inline void HalfPairList::finish() {
   const std::size_t n = particles();
-  const int threads = omp_get_max_threads();
   local_end.resize(n);
-  remote_begin.assign(n + 1, 0);
-  std::vector<std::size_t> offset(static_cast<std::size_t>(threads) * n + 1, 0);
-  col_begin.assign(n + 1, 0);
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel
   {
-    const int t = omp_get_thread_num(), used = omp_get_num_threads();
-    const std::size_t lo = n * t / used, hi = n * (t + 1) / used;
     std::vector<Index> remote;
-    for (std::size_t i = lo; i < hi; ++i) {
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
       const std::size_t b = i / block;
       std::size_t keep = row_begin[i];
       remote.clear();
@@ -70,11 +67,23 @@ inline void HalfPairList::finish() {
       }
       std::copy(remote.begin(), remote.end(), partner.begin() + static_cast<std::ptrdiff_t>(keep));
       local_end[i] = keep;
-      remote_begin[i + 1] = remote.size();
     }
-#pragma omp barrier
-#pragma omp single
-    for (std::size_t i = 0; i < n; ++i) remote_begin[i + 1] += remote_begin[i];
+  }
+  finish_local_first();
+}
+
+inline void HalfPairList::finish_local_first() {
+  const std::size_t n = particles();
+  const int threads = omp_get_max_threads();
+  remote_begin.resize(n + 1);
+  remote_begin[0] = 0;
+  for (std::size_t i = 0; i < n; ++i) remote_begin[i + 1] = remote_begin[i] + (row_begin[i + 1] - local_end[i]);
+  std::vector<std::size_t> offset(static_cast<std::size_t>(threads) * n + 1, 0);
+  col_begin.resize(n + 1);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), used = omp_get_num_threads();
+    const std::size_t lo = n * t / used, hi = n * (t + 1) / used;
     // Counting sort by partner: thread t counts and then fills the remote
     // slots of its own contiguous block of rows. Column j lists thread 0's
     // slots first, then thread 1's, ..., each ascending, so every column is

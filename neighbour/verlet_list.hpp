@@ -29,6 +29,7 @@
 #include <omp.h>
 #include <parallel/algorithm>
 
+#include "neighbour/candidate_filter.hpp"
 #include "neighbour/kdtree.hpp"
 #include "neighbour/pair_list.hpp"
 #include "neighbour/spatial_order.hpp"
@@ -82,6 +83,11 @@ class VerletList {
   static constexpr double run_edge = 1.0;
   static constexpr std::size_t max_run = 64;
 
+  /// Use the 8-lane candidate filter where the CPU has it (the default); off,
+  /// the scalar filter (the tests compare the two).
+  void set_vector_filter(bool on) { vector_filter_ = on; }
+  bool vector_filter() const { return vector_filter_ && vector_filter_supported(); }
+
   const HalfPairList& pairs() const { return list_; }
   double list_radius() const { return cutoff_built_ + skin_; }
   std::size_t builds() const { return builds_; }
@@ -106,10 +112,19 @@ class VerletList {
   std::vector<double> x_built_;
   KdTree<Dim> tree_;
   HalfPairList list_;
-  std::vector<std::vector<Index>> partners_;                   ///< per-thread rows being built
-  std::vector<std::vector<std::pair<Index, double>>> found_;   ///< per-thread query results
-  std::vector<std::vector<Index>> candidates_;                 ///< per-thread candidates of a run
-  std::vector<std::vector<double>> near_;                      ///< per-thread: their coordinates
+  /// Per-thread buffers of a build: the rows (the first `used` entries), the
+  /// query results, a run's candidates and their coordinates, one row's
+  /// remote partners.
+  struct Scratch {
+    std::vector<Index> rows;
+    std::size_t used = 0;
+    std::vector<std::pair<Index, double>> found;
+    std::vector<Index> candidates;
+    std::vector<double> near;
+    std::vector<Index> remote;
+  };
+  std::vector<Scratch> scratch_;
+  bool vector_filter_ = true;
   std::vector<std::size_t> runs_;  ///< points [runs_[k], runs_[k+1]) share one kd-tree query
   // rule (b): group of each point at build time, and per (thread, group) the
   // bounds [Dmin, Dmax, xmin, xmax] (Dim each) filled by still_valid
@@ -329,26 +344,18 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   const std::size_t runs = runs_.size() - 1;
 
   list_.row_begin.assign(n + 1, 0);
+  list_.local_end.resize(n);
   const int threads = omp_get_max_threads();
   // Static schedule hands each thread one contiguous block of runs, in thread
   // order, so concatenating the per-thread buffers gives rows in ascending i.
   // Per-thread buffers live across builds: regrowing them every build costs
   // page faults that serialise the threads.
-  if (partners_.size() != static_cast<std::size_t>(threads)) {
-    partners_.assign(threads, {});
-    found_.assign(threads, {});
-    candidates_.assign(threads, {});
-    near_.assign(threads, {});
-  }
-  auto& partners = partners_;
+  if (scratch_.size() != static_cast<std::size_t>(threads)) scratch_.assign(threads, {});
+  const bool vector_filter = vector_filter_ && vector_filter_supported();
 #pragma omp parallel num_threads(threads)
   {
-    const int t = omp_get_thread_num();
-    auto& mine = partners[t];
-    mine.clear();
-    auto& found = found_[t];
-    auto& candidates = candidates_[t];
-    auto& near = near_[t];
+    Scratch& mine = scratch_[omp_get_thread_num()];
+    mine.used = 0;
 #pragma omp for schedule(static)
     for (std::size_t run = 0; run < runs; ++run) {
       // One kd-tree query per run, from the centre of the run's bounding box
@@ -363,46 +370,46 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
         half_diagonal_sq += half * half;
       }
       const double reach = radius + std::sqrt(half_diagonal_sq) * (1.0 + 1e-12);
-      tree_.within(centre, reach * reach, found);
+      tree_.within(centre, reach * reach, mine.found);
       // Candidates in the tree's traversal order: that order depends only on
       // the tree and the query, never on the thread count, so no sort.
-      candidates.clear();
-      for (const auto& [j, r2] : found)
-        if (j > first) candidates.push_back(j);
-      const std::size_t m = candidates.size();
-      near.resize(Dim * m);  // their coordinates, contiguous
+      mine.candidates.clear();
+      for (const auto& [j, r2] : mine.found)
+        if (j > first) mine.candidates.push_back(j);
+      const std::size_t m = mine.candidates.size();
+      mine.near.resize(Dim * m);  // their coordinates by axis, contiguous
       for (std::size_t k = 0; k < m; ++k)
-        for (int a = 0; a < Dim; ++a) near[Dim * k + a] = x_built_[Dim * candidates[k] + a];
+        for (int a = 0; a < Dim; ++a) mine.near[a * m + k] = x_built_[Dim * mine.candidates[k] + a];
+      if (mine.remote.size() < m + 8) mine.remote.resize(2 * m + 8);
       for (std::size_t i = first; i < last; ++i) {
-        const double* xi = &x_built_[Dim * i];
-        // Branch-free filter: every candidate is written, and the end moves
-        // past it only when it is a partner.
-        std::size_t end = mine.size();
-        mine.resize(end + m);
-        const std::size_t start = end;
-        for (std::size_t k = 0; k < m; ++k) {
-          double r2 = 0.0;
-          for (int a = 0; a < Dim; ++a) {
-            const double d = xi[a] - near[Dim * k + a];
-            r2 += d * d;
-          }
-          mine[end] = candidates[k];
-          end += (candidates[k] > i) & (r2 < radius_sq);
-        }
-        mine.resize(end);
-        list_.row_begin[i + 1] = end - start;
+        if (mine.rows.size() < mine.used + m + 8) mine.rows.resize(2 * (mine.used + m + 8));
+        Index* row = mine.rows.data() + mine.used;
+        const auto row_i = static_cast<Index>(i);
+        const auto block_end = static_cast<Index>(std::min(n, (i / HalfPairList::block + 1) * HalfPairList::block));
+        const FilteredPartners kept = filter_candidates<Dim>(vector_filter, &x_built_[Dim * i], mine.near.data(),
+                                                             mine.candidates.data(), m, row_i, block_end, radius_sq,
+                                                             row, mine.remote.data());
+        std::copy(mine.remote.begin(), mine.remote.begin() + static_cast<std::ptrdiff_t>(kept.remote),
+                  row + kept.local);
+        mine.used += kept.local + kept.remote;
+        list_.row_begin[i + 1] = kept.local + kept.remote;
+        list_.local_end[i] = kept.local;  // a count until the prefix sum below
       }
     }
   }
-  for (std::size_t i = 0; i < n; ++i) list_.row_begin[i + 1] += list_.row_begin[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    list_.local_end[i] += list_.row_begin[i];
+    list_.row_begin[i + 1] += list_.row_begin[i];
+  }
   // concatenate the threads' rows, each thread copying its own
   list_.partner.resize(list_.row_begin[n]);
-  std::vector<std::size_t> offset(partners.size() + 1, 0);
-  for (std::size_t t = 0; t < partners.size(); ++t) offset[t + 1] = offset[t] + partners[t].size();
+  std::vector<std::size_t> offset(scratch_.size() + 1, 0);
+  for (std::size_t t = 0; t < scratch_.size(); ++t) offset[t + 1] = offset[t] + scratch_[t].used;
 #pragma omp parallel for schedule(static, 1) num_threads(threads)
   for (int t = 0; t < threads; ++t)
-    std::copy(partners[t].begin(), partners[t].end(), list_.partner.begin() + static_cast<std::ptrdiff_t>(offset[t]));
-  list_.finish();
+    std::copy(scratch_[t].rows.begin(), scratch_[t].rows.begin() + static_cast<std::ptrdiff_t>(scratch_[t].used),
+              list_.partner.begin() + static_cast<std::ptrdiff_t>(offset[t]));
+  list_.finish_local_first();
 }
 
 }  // namespace sph::neighbour

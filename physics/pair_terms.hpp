@@ -229,7 +229,7 @@ void vector_rows(const PairArrays<Dim, Form>& arrays, std::size_t first, std::si
 /// this build; the CPU is asked separately (vector_rows_supported).
 template <int Dim, class Viscosity>
 constexpr bool has_vector_rows() {
-#ifdef SPH_VECTOR_ROWS
+#ifdef SPH_AVX512
   return Dim == 2 && std::is_same_v<Viscosity, MonaghanViscosity>;
 #else
   return false;
@@ -238,7 +238,7 @@ constexpr bool has_vector_rows() {
 
 /// Whether this CPU runs the AVX-512F rows.
 inline bool vector_rows_supported() {
-#ifdef SPH_VECTOR_ROWS
+#ifdef SPH_AVX512
   static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
                           __builtin_cpu_supports("avx512vl");
   return yes;

@@ -580,7 +580,7 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
       if (s.has("size")) {  // count[a] cells across size[a]: spacing size[a]/count[a] along each axis
         const std::vector<double> size = s.numbers("size", dim);
         double volume = 1.0;
-        for (int a = 0; a < dim; ++a) {
+        for (std::size_t a = 0; a < dim; ++a) {
           s.require(size[a] > 0.0, "size", "> 0 along every axis", size[a]);
           b.cell.push_back(size[a] / static_cast<double>(b.count[a]));
           volume *= b.cell.back();

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <random>
 #include <set>
 #include <utility>
@@ -48,10 +49,20 @@ std::vector<double> random_points(std::size_t n, unsigned seed) {
   return x;
 }
 
+/// The candidate filters to test: the scalar one, and the 8-lane one where
+/// this build and CPU have it.
+std::vector<bool> filter_kinds() {
+  if (vector_filter_supported()) return {false, true};
+  WARN("the 8-lane (AVX-512) list filter is not available here: only the scalar filter is tested");
+  return {false};
+}
+
 template <int Dim>
-void check_equal_to_brute_force(std::size_t n, double radius) {
+void check_equal_to_brute_force(std::size_t n, double radius, bool vector_filter) {
   auto x = random_points<Dim>(n, 42 + Dim);
   VerletList<Dim> list(0.0);
+  list.set_vector_filter(vector_filter);
+  REQUIRE(list.vector_filter() == vector_filter);
   list.rebuild(x.data(), n, radius);
   const auto oracle = brute_force_pairs<Dim>(x.data(), n, radius);
   const auto& l = list.pairs();
@@ -74,10 +85,84 @@ void check_equal_to_brute_force(std::size_t n, double radius) {
 
 }  // namespace
 
-TEST_CASE("kd-tree half list equals brute force in 1D and 2D", "[neighbour]") {
-  check_equal_to_brute_force<1>(500, 0.01);
-  check_equal_to_brute_force<2>(2000, 0.05);
-  check_equal_to_brute_force<3>(1000, 0.1);
+TEST_CASE("kd-tree half list equals brute force in 1D, 2D and 3D", "[neighbour]") {
+  for (const bool vector_filter : filter_kinds()) {
+    CAPTURE(vector_filter);
+    check_equal_to_brute_force<1>(500, 0.01, vector_filter);
+    check_equal_to_brute_force<2>(2000, 0.05, vector_filter);
+    check_equal_to_brute_force<3>(1000, 0.1, vector_filter);
+  }
+}
+
+template <int Dim>
+void check_filters_agree() {
+  // Candidates on a lattice of spacing 1 around the origin: many lie exactly
+  // on the radius (sqrt(2), 2, ...), where both filters must leave them out;
+  // indices straddle the row (i) and its block's end, in a scrambled order,
+  // and every count m from 0 to past two vectors is tried.
+  std::vector<std::uint32_t> index;
+  std::vector<std::array<double, Dim>> at;
+  const int reach = Dim == 1 ? 20 : Dim == 2 ? 3 : 2;
+  std::array<int, Dim> c;
+  c.fill(-reach);
+  while (true) {
+    std::array<double, Dim> p;
+    for (int a = 0; a < Dim; ++a) p[a] = c[a];
+    at.push_back(p);
+    index.push_back(static_cast<std::uint32_t>((at.size() * 37) % 61) + 490);  // 490..550 around i and block_end
+    int a = 0;
+    while (a < Dim && c[a] == reach) c[a++] = -reach;
+    if (a == Dim) break;
+    ++c[a];
+  }
+  const double xi[3] = {0.0, 0.0, 0.0};
+  const std::uint32_t i = 500, block_end = 512;
+  for (const double radius_sq : {2.0, 4.0, 4.5}) {
+    for (std::size_t m = 0; m <= std::min<std::size_t>(at.size(), 21); ++m) {
+      std::vector<double> near(Dim * m);
+      for (std::size_t k = 0; k < m; ++k)
+        for (int a = 0; a < Dim; ++a) near[a * m + k] = at[k][a];
+      std::vector<std::uint32_t> local(m + 8), remote(m + 8), local8(m + 8), remote8(m + 8);
+      const auto n = filter_candidates<Dim>(xi, near.data(), index.data(), m, i, block_end, radius_sq, local.data(),
+                                            remote.data());
+      // the scalar filter against the definition
+      std::vector<std::uint32_t> want_local, want_remote;
+      for (std::size_t k = 0; k < m; ++k) {
+        double r2 = 0.0;
+        for (int a = 0; a < Dim; ++a) r2 += at[k][a] * at[k][a];
+        if (index[k] > i && r2 < radius_sq) (index[k] < block_end ? want_local : want_remote).push_back(index[k]);
+      }
+      REQUIRE(std::vector<std::uint32_t>(local.begin(), local.begin() + n.local) == want_local);
+      REQUIRE(std::vector<std::uint32_t>(remote.begin(), remote.begin() + n.remote) == want_remote);
+      if (!vector_filter_supported()) continue;
+      const auto n8 = filter_candidates<Dim>(true, xi, near.data(), index.data(), m, i, block_end, radius_sq,
+                                             local8.data(), remote8.data());
+      REQUIRE(n8.local == n.local);
+      REQUIRE(n8.remote == n.remote);
+      REQUIRE(std::equal(local.begin(), local.begin() + n.local, local8.begin()));
+      REQUIRE(std::equal(remote.begin(), remote.begin() + n.remote, remote8.begin()));
+    }
+  }
+}
+
+TEST_CASE("8-lane candidate filter keeps exactly the scalar filter's partners, in order", "[neighbour]") {
+  if (!vector_filter_supported()) WARN("the 8-lane (AVX-512) list filter is not available here");
+  check_filters_agree<1>();
+  check_filters_agree<2>();
+  check_filters_agree<3>();
+  // and whole lists built with either are the same, slot for slot
+  if (!vector_filter_supported()) return;
+  const std::size_t n = 3000;
+  auto x = random_points<2>(n, 5);
+  VerletList<2> scalar(0.01), vector(0.01);
+  scalar.set_vector_filter(false);
+  scalar.rebuild(x.data(), n, 0.04);
+  vector.rebuild(x.data(), n, 0.04);
+  REQUIRE(vector.vector_filter());
+  REQUIRE(scalar.pairs().row_begin == vector.pairs().row_begin);
+  REQUIRE(scalar.pairs().local_end == vector.pairs().local_end);
+  REQUIRE(scalar.pairs().partner == vector.pairs().partner);
+  REQUIRE(scalar.pairs().col_slot == vector.pairs().col_slot);
 }
 
 TEST_CASE("transpose lists every remote slot once, owners ascending", "[neighbour]") {
