@@ -75,11 +75,12 @@ class VerletList {
   static constexpr double group_edge = 1.0;
   std::size_t groups() const { return groups_; }
 
-  /// The build queries the kd-tree once per run of consecutive points whose
+  /// A build cuts the index order into runs of consecutive points whose
   /// bounding box is at most run_edge x R on every axis (at most max_run
-  /// points), then filters the candidates per point. Cu/Al benchmark, one
-  /// build on 2 threads, queries and filter: edge 0.35 10.1 ms, 0.5 6.0 ms,
-  /// 1.0 3.0 ms, 2.0 (128 points) 4.0 ms.
+  /// points), puts the runs' box centres in the kd-tree, finds for each run
+  /// the runs whose boxes are closer than R, and filters their points per
+  /// point. Cu/Al benchmark on 2 threads, cycles/s: edge 0.5 264-266, 0.75
+  /// 267-278, 1.0 289-308, 1.5 (128 points) 290-300, 2.0 (128) 278.
   static constexpr double run_edge = 1.0;
   static constexpr std::size_t max_run = 64;
 
@@ -119,13 +120,16 @@ class VerletList {
     std::vector<Index> rows;
     std::size_t used = 0;
     std::vector<std::pair<Index, double>> found;
+    std::vector<Index> near_runs;
     std::vector<Index> candidates;
     std::vector<double> near;
     std::vector<Index> remote;
   };
   std::vector<Scratch> scratch_;
   bool vector_filter_ = true;
-  std::vector<std::size_t> runs_;  ///< points [runs_[k], runs_[k+1]) share one kd-tree query
+  std::vector<std::size_t> runs_;  ///< points [runs_[k], runs_[k+1]) form run k
+  std::vector<double> run_box_;     ///< per run: lower corner, upper corner (Dim each)
+  std::vector<double> run_centre_;  ///< per run: the centre of its box (Dim), the points of tree_
   // rule (b): group of each point at build time, and per (thread, group) the
   // bounds [Dmin, Dmax, xmin, xmax] (Dim each) filled by still_valid
   std::vector<Index> group_;
@@ -336,13 +340,29 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   built_n_ = n;
   cutoff_built_ = cutoff;
   x_built_.assign(x, x + Dim * n);
-  tree_.build(x_built_.data(), n);
   const double radius = cutoff + skin_;
   const double radius_sq = radius * radius;
   assign_groups(n, radius);
   make_runs(n, run_edge * radius);
   const std::size_t runs = runs_.size() - 1;
-
+  // Each run's bounding box, and the kd-tree over the boxes' centres.
+  run_box_.resize(2 * Dim * runs);
+  run_centre_.resize(Dim * runs);
+  double widest = 0.0;  // the largest half-diagonal
+#pragma omp parallel for schedule(static) reduction(max : widest)
+  for (std::size_t run = 0; run < runs; ++run) {
+    double* lo = &run_box_[2 * Dim * run];
+    double* hi = lo + Dim;
+    double half_diagonal_sq = 0.0;
+    bounding_box<Dim>(x_built_.data(), runs_[run], runs_[run + 1], *reinterpret_cast<double(*)[Dim]>(lo),
+                      *reinterpret_cast<double(*)[Dim]>(hi));
+    for (int a = 0; a < Dim; ++a) {
+      run_centre_[Dim * run + a] = 0.5 * (lo[a] + hi[a]);
+      half_diagonal_sq += 0.25 * (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    }
+    widest = std::max(widest, std::sqrt(half_diagonal_sq));
+  }
+  tree_.build(run_centre_.data(), runs);
   list_.row_begin.assign(n + 1, 0);
   list_.local_end.resize(n);
   const int threads = omp_get_max_threads();
@@ -358,24 +378,36 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
     mine.used = 0;
 #pragma omp for schedule(static)
     for (std::size_t run = 0; run < runs; ++run) {
-      // One kd-tree query per run, from the centre of the run's bounding box
-      // with the radius enlarged by its half-diagonal, then the exact radius
-      // for each point of the run.
+      // The runs that can hold a partner of this run's points: the kd-tree
+      // gives those whose centres are within R + both half-diagonals (a
+      // superset of the boxes closer than R), of which the later runs (j > i)
+      // whose boxes are closer than R are kept, in ascending order.
       const std::size_t first = runs_[run], last = runs_[run + 1];
-      double lo[Dim], hi[Dim], centre[Dim], half_diagonal_sq = 0.0;
-      bounding_box<Dim>(x_built_.data(), first, last, lo, hi);
-      for (int a = 0; a < Dim; ++a) {
-        centre[a] = 0.5 * (lo[a] + hi[a]);
-        const double half = 0.5 * (hi[a] - lo[a]);
-        half_diagonal_sq += half * half;
-      }
-      const double reach = radius + std::sqrt(half_diagonal_sq) * (1.0 + 1e-12);
+      const double* lo = &run_box_[2 * Dim * run];
+      const double* hi = lo + Dim;
+      const double* centre = &run_centre_[Dim * run];
+      double half_diagonal_sq = 0.0;
+      for (int a = 0; a < Dim; ++a) half_diagonal_sq += 0.25 * (hi[a] - lo[a]) * (hi[a] - lo[a]);
+      const double reach = (radius + std::sqrt(half_diagonal_sq) + widest) * (1.0 + 1e-12);
       tree_.within(centre, reach * reach, mine.found);
-      // Candidates in the tree's traversal order: that order depends only on
-      // the tree and the query, never on the thread count, so no sort.
+      mine.near_runs.clear();
+      for (const auto& [other, r2] : mine.found) {
+        if (other < run) continue;
+        const double* other_lo = &run_box_[2 * Dim * other];
+        const double* other_hi = other_lo + Dim;
+        double gap_sq = 0.0;  // <= every squared distance between the boxes' points, as the filter rounds them
+        for (int a = 0; a < Dim; ++a) {
+          const double gap = std::max({0.0, other_lo[a] - hi[a], lo[a] - other_hi[a]});
+          gap_sq += gap * gap;
+        }
+        if (gap_sq < radius_sq) mine.near_runs.push_back(other);
+      }
+      std::sort(mine.near_runs.begin(), mine.near_runs.end());
+      // their points are the candidates, contiguous ranges of indices
       mine.candidates.clear();
-      for (const auto& [j, r2] : mine.found)
-        if (j > first) mine.candidates.push_back(j);
+      for (const Index other : mine.near_runs)
+        for (std::size_t j = std::max(runs_[other], first + 1); j < runs_[other + 1]; ++j)
+          mine.candidates.push_back(static_cast<Index>(j));
       const std::size_t m = mine.candidates.size();
       mine.near.resize(Dim * m);  // their coordinates by axis, contiguous
       for (std::size_t k = 0; k < m; ++k)
