@@ -37,6 +37,7 @@ struct HalfPairList {
   std::vector<std::size_t> col_begin;
   std::vector<std::size_t> col_slot;
   std::vector<Index> col_owner;
+  std::vector<std::size_t> count_scratch;  ///< finish_local_first's counts, kept between builds
 
   std::size_t particles() const { return row_begin.empty() ? 0 : row_begin.size() - 1; }
   std::size_t pairs() const { return partner.size(); }
@@ -78,7 +79,9 @@ inline void HalfPairList::finish_local_first() {
   remote_begin.resize(n + 1);
   remote_begin[0] = 0;
   for (std::size_t i = 0; i < n; ++i) remote_begin[i + 1] = remote_begin[i] + (row_begin[i + 1] - local_end[i]);
-  std::vector<std::size_t> offset(static_cast<std::size_t>(threads) * n + 1, 0);
+  std::vector<std::size_t>& offset = count_scratch;
+  offset.assign(static_cast<std::size_t>(threads) * n + 1, 0);
+  std::vector<std::size_t> column_total(static_cast<std::size_t>(threads) + 1, 0);
   col_begin.resize(n + 1);
 #pragma omp parallel num_threads(threads)
   {
@@ -92,23 +95,32 @@ inline void HalfPairList::finish_local_first() {
     for (std::size_t i = lo; i < hi; ++i)
       for (std::size_t s = local_end[i]; s < row_begin[i + 1]; ++s) ++mine[partner[s]];
 #pragma omp barrier
+    // exclusive prefix over (column, thread), offset[u][j] = start of thread
+    // u's run in column j: each thread sums its own columns [lo, hi), then
+    // adds the totals of the columns before them
+    std::size_t running = 0;
+    for (std::size_t j = lo; j < hi; ++j)
+      for (int u = 0; u < used; ++u) running += offset[static_cast<std::size_t>(u) * n + j];
+    column_total[t + 1] = running;
+#pragma omp barrier
 #pragma omp single
     {
-      // exclusive prefix over (column, thread): offset[t][j] = start of thread t's run in column j
-      std::size_t running = 0;
-      for (std::size_t j = 0; j < n; ++j) {
-        col_begin[j] = running;
-        for (int u = 0; u < used; ++u) {
-          std::size_t& c = offset[static_cast<std::size_t>(u) * n + j];
-          const std::size_t count = c;
-          c = running;
-          running += count;
-        }
-      }
-      col_begin[n] = running;
-      col_slot.resize(running);
-      col_owner.resize(running);
+      for (int u = 0; u < used; ++u) column_total[u + 1] += column_total[u];
+      col_begin[n] = column_total[used];
+      col_slot.resize(column_total[used]);
+      col_owner.resize(column_total[used]);
     }
+    running = column_total[t];
+    for (std::size_t j = lo; j < hi; ++j) {
+      col_begin[j] = running;
+      for (int u = 0; u < used; ++u) {
+        std::size_t& c = offset[static_cast<std::size_t>(u) * n + j];
+        const std::size_t count = c;
+        c = running;
+        running += count;
+      }
+    }
+#pragma omp barrier
     for (std::size_t i = lo; i < hi; ++i)
       for (std::size_t s = local_end[i]; s < row_begin[i + 1]; ++s) {
         const std::size_t at = mine[partner[s]]++;

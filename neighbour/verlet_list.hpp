@@ -293,24 +293,37 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
     }
     keys_[i] = key;
   }
-  auto& unique = group_key_;
-  unique = keys_;
-  __gnu_parallel::sort(unique.begin(), unique.end());  // on all threads; keys: same result for any count
-  unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
-  groups_ = unique.size();
-  // cell -> group as a dense table where the grid is small enough
   std::uint64_t total = 1;
   for (int a = 0; a < Dim; ++a) total = total > dense_cells_max / cells[a] ? dense_cells_max + 1 : total * cells[a];
-  if (total <= dense_cells_max) {
-    cell_group_.assign(total, static_cast<Index>(no_group));
-    for (std::size_t g = 0; g < groups_; ++g) cell_group_[unique[g]] = static_cast<Index>(g);
+  const bool dense = total <= dense_cells_max;
+  const auto empty = static_cast<Index>(no_group);
+  group_key_.clear();
+  if (dense && total <= 8 * n) {
+    // a table cell -> group: mark the occupied cells, then number them in
+    // ascending key (no sort)
+    const Index occupied = empty - 1;
+    cell_group_.assign(total, empty);
+    for (std::size_t i = 0; i < n; ++i) cell_group_[keys_[i]] = occupied;
+    for (std::uint64_t k = 0; k < total; ++k)
+      if (cell_group_[k] == occupied) {
+        cell_group_[k] = static_cast<Index>(group_key_.size());
+        group_key_.push_back(k);
+      }
   } else {
+    // sparse: the occupied keys sorted, and the table (if any) from them
+    group_key_ = keys_;
+    __gnu_parallel::sort(group_key_.begin(), group_key_.end());  // on all threads; keys: same result for any count
+    group_key_.erase(std::unique(group_key_.begin(), group_key_.end()), group_key_.end());
     cell_group_.clear();
+    if (dense) {
+      cell_group_.assign(total, empty);
+      for (std::size_t g = 0; g < group_key_.size(); ++g) cell_group_[group_key_[g]] = static_cast<Index>(g);
+    }
   }
+  groups_ = group_key_.size();
   group_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    group_[i] = static_cast<Index>(std::lower_bound(unique.begin(), unique.end(), keys_[i]) - unique.begin());
+  for (std::size_t i = 0; i < n; ++i) group_[i] = static_cast<Index>(group_of_cell(keys_[i]));
 }
 
 template <int Dim>
