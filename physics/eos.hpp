@@ -2,6 +2,7 @@
 // Equations of state: pressure and adiabatic sound speed from (rho, e).
 // An EOS knows nothing of particles; physics/state_update.hpp applies them.
 // Sound speeds are the adiabatic c^2 = (dP/drho)_e + (P/rho^2)(dP/de)_rho.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <variant>
@@ -18,7 +19,7 @@ struct IdealGas {
   double gamma = 1.4;
   EosState operator()(double rho, double e) const {
     const double p = (gamma - 1.0) * rho * e;
-    return {p, std::sqrt(std::fmax(gamma * (gamma - 1.0) * e, 0.0))};
+    return {p, std::sqrt(std::max(gamma * (gamma - 1.0) * e, 0.0))};
   }
 };
 
@@ -65,7 +66,7 @@ struct MieGruneisen {
     }
     const double p = f * G + gamma0 * rho0 * e;  // eq. (9)
     const double c2 = (df * G + f * dG) / rho0 + gamma0 * rho0 * p / (rho * rho);
-    return {p, std::sqrt(std::fmax(c2, 0.01 * c0_squared()))};
+    return {p, std::sqrt(std::max(c2, 0.01 * c0_squared()))};  // a NaN c2 stays NaN (std::max), for the state check
   }
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Per-particle updates that are not pair terms: the EOS over the particle
 // table, the time step, conservation totals and the finiteness check.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -23,14 +24,16 @@ template <int Dim>
 void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_material,
                 const std::vector<SpallCutoff>& spall_of_material = {}) {
   const std::size_t n = p.real();
+  // One parallel region; each material's loop is split statically and the
+  // threads go on to the next material without waiting (nowait), so a
+  // thread's share is its half of the table whichever materials fill it.
+#pragma omp parallel
   for (std::size_t k = 0; k < eos_of_material.size(); ++k) {
     const SpallCutoff spall = k < spall_of_material.size() ? spall_of_material[k] : SpallCutoff{};
     const bool cut = spall.active();
     std::visit(
         [&](const auto& eos) {
-          // dynamic: a material fills a contiguous stretch of the (Morton-
-          // ordered) table, so static halves would leave one thread idle
-#pragma omp parallel for schedule(dynamic, 512)
+#pragma omp for schedule(static) nowait
           for (std::size_t i = 0; i < n; ++i) {
             if (p.material[i] != static_cast<std::int64_t>(k)) continue;
             const EosState s = eos(p.rho[i], p.e[i]);
@@ -48,11 +51,11 @@ double courant_time_step(const Particles<Dim>& p, double courant) {
   const std::size_t n = p.real();
   double v2_max = 0.0;
 #pragma omp parallel for reduction(max : v2_max) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) v2_max = std::fmax(v2_max, p.v[i].squaredNorm());
+  for (std::size_t i = 0; i < n; ++i) v2_max = std::max(v2_max, p.v[i].squaredNorm());
   const double v_max = std::sqrt(v2_max);
   double dt = std::numeric_limits<double>::infinity();
 #pragma omp parallel for reduction(min : dt) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) dt = std::fmin(dt, p.h[i] / (p.sound_speed[i] + v_max));
+  for (std::size_t i = 0; i < n; ++i) dt = std::min(dt, p.h[i] / (p.sound_speed[i] + v_max));
   return courant * dt;
 }
 
