@@ -209,7 +209,7 @@ TEST_CASE("Verlet list with skin never misses a pair while particles move", "[ne
 
 TEST_CASE("Morton order is a permutation that keeps neighbours close and does not depend on the input order",
           "[neighbour][order]") {
-  const std::size_t n = 4000;
+  const std::size_t n = 8 * HalfPairList::block;  // random order: 7 in 8 pairs cross blocks
   auto x = random_points<2>(n, 21);
   std::vector<std::size_t> order;
   std::vector<std::pair<std::uint64_t, std::size_t>> scratch;
@@ -217,11 +217,11 @@ TEST_CASE("Morton order is a permutation that keeps neighbours close and does no
   std::vector<std::size_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t k = 0; k < n; ++k) REQUIRE(sorted[k] == k);
-  // Reordered, the pairs within 0.03 mostly fall into one block of the list.
+  // Reordered, the pairs within 0.01 mostly fall into one block of the list.
   std::vector<double> y(2 * n);
   for (std::size_t k = 0; k < n; ++k)
     for (int a = 0; a < 2; ++a) y[2 * k + a] = x[2 * order[k] + a];
-  const auto before = brute_force_pairs<2>(x.data(), n, 0.03), after = brute_force_pairs<2>(y.data(), n, 0.03);
+  const auto before = brute_force_pairs<2>(x.data(), n, 0.01), after = brute_force_pairs<2>(y.data(), n, 0.01);
   REQUIRE(before.pairs() == after.pairs());
   CHECK(after.remote_pairs() < 0.35 * after.pairs());
   CHECK(before.remote_pairs() > 0.8 * before.pairs());  // random order: most pairs cross blocks

@@ -65,12 +65,12 @@ void check_against_double_loop(int side) {
 
 TEST_CASE("summation density equals sum_j m_j W_ij + m_i W(0, h_i) (mean h)", "[physics][density]") {
   check_against_double_loop<physics::MeanSmoothingLength>(12);
-  check_against_double_loop<physics::MeanSmoothingLength>(40);  // 1 600 particles: local and remote pairs
+  check_against_double_loop<physics::MeanSmoothingLength>(64);  // 4 096 particles: local and remote pairs
 }
 
 TEST_CASE("summation density equals sum_j m_j W_ij + m_i W(0, h_i) (mean kernel)", "[physics][density]") {
   check_against_double_loop<physics::MeanKernel>(12);
-  check_against_double_loop<physics::MeanKernel>(40);
+  check_against_double_loop<physics::MeanKernel>(64);
 }
 
 TEST_CASE("summation density of a uniform lattice interior is its density", "[physics][density]") {
@@ -89,7 +89,7 @@ TEST_CASE("summation density of a uniform lattice interior is its density", "[ph
 }
 
 TEST_CASE("summation density is bitwise the same on 1 and 2 threads", "[physics][density][threads]") {
-  P2 a = lattice(9, 40, 0.3, true), b = lattice(9, 40, 0.3, true);  // several blocks of the list
+  P2 a = lattice(9, 64, 0.3, true), b = lattice(9, 64, 0.3, true);  // several blocks of the list
   const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.35);
   REQUIRE(pairs.remote_pairs() > 0);
   physics::SummationDensity<2, K, physics::MeanSmoothingLength> density;

@@ -175,14 +175,14 @@ TEST_CASE("pair rates equal a one-sided double loop and conserve momentum and en
     check_form<physics::InterfaceForm, InterfaceTerms>(tension);
   }
   SECTION("volume form with artificial stress over 1 600 particles (four blocks: local and remote pairs)") {
-    check_form<physics::VolumeForm, VolumeTerms>(tension, 40);
+    check_form<physics::VolumeForm, VolumeTerms>(tension, 64);
   }
 }
 
 TEST_CASE("pair rates are bitwise the same on 1 and 2 threads", "[physics][equations][threads]") {
   for (const bool vectorised : row_kinds()) {
     INFO((vectorised ? "8-lane rows" : "scalar rows"));
-    P2 a = cloud(9, 40), b = cloud(9, 40);  // several blocks of the list
+    P2 a = cloud(9, 64), b = cloud(9, 64);  // several blocks of the list
     const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.3);
     REQUIRE(pairs.remote_pairs() > 0);
     physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity> rates;
@@ -205,7 +205,7 @@ namespace {
 /// symmetrisation, on a cloud with unequal h, tension and skin pairs.
 template <class Kernel, class Symmetrisation>
 void check_rows_agree() {
-  P2 scalar = cloud(13, 40), vector = cloud(13, 40);
+  P2 scalar = cloud(13, 64), vector = cloud(13, 64);
   const auto pairs = neighbour::brute_force_pairs<2>(scalar.x[0].data(), scalar.size(), 0.3);
   physics::PressureTerms tension;
   tension.background_pressure = 1.1;
