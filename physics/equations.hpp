@@ -77,6 +77,7 @@ class PairRates {
   // per-particle factors hoisted out of the pair loop (images included)
   std::vector<typename Form::template Factors<double>> factors_;
   std::vector<double> volume_, stress_, inv_h_;
+  std::vector<std::size_t> block_order_;  ///< phase 1's order of the blocks
 };
 
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
@@ -121,6 +122,11 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   PairStress stress{artificial_stress, 0.0};
   if (artificial_stress.active()) stress.inverse_reference = artificial_stress.template inverse_reference<Kernel>();
   const std::size_t block = neighbour::HalfPairList::block;
+  block_order_.resize((n + block - 1) / block);
+  for (std::size_t b = 0; b < block_order_.size(); ++b) block_order_[b] = b;
+  const auto pairs_of = [&](std::size_t b) { return row_begin[std::min(n, (b + 1) * block)] - row_begin[b * block]; };
+  std::stable_sort(block_order_.begin(), block_order_.end(),
+                   [&](std::size_t a, std::size_t b) { return pairs_of(a) > pairs_of(b); });
   static_assert(sizeof(Vec) == Dim * sizeof(double), "positions and velocities as Dim doubles each");
   const Arrays arrays{reinterpret_cast<const double*>(p.x.data()),
                       reinterpret_cast<const double*>(p.v.data()),
@@ -152,10 +158,11 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
     // The block scheme is written out here and in physics/density.hpp: as a
     // shared helper taking the row as a lambda it cost 6 % more instructions
     // in this loop (callgrind, Cu/Al deck).
-    // Phase 1: blocks of rows.
+    // Phase 1: blocks of rows, those with the most pairs first, so that the
+    // threads finish together (any order gives the same sums).
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t first = 0; first < n; first += block) {
-      const std::size_t last = std::min(first + block, n);
+    for (std::size_t k = 0; k < block_order_.size(); ++k) {
+      const std::size_t first = block_order_[k] * block, last = std::min(first + block, n);
       std::fill(accumulated_.begin() + first, accumulated_.begin() + std::min(first + block, all), Terms{});
       if constexpr (has_vector_rows<Dim, Viscosity>())
         if (vectorised_) {
