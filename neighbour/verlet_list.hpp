@@ -130,6 +130,7 @@ class VerletList {
   std::vector<std::size_t> runs_;  ///< points [runs_[k], runs_[k+1]) form run k
   std::vector<double> run_box_;     ///< per run: lower corner, upper corner (Dim each)
   std::vector<double> run_centre_;  ///< per run: the centre of its box (Dim), the points of tree_
+  std::vector<double> run_half_diagonal_;  ///< per run: half its box's diagonal
   // rule (b): group of each point at build time, and per (thread, group) the
   // bounds [Dmin, Dmax, xmin, xmax] (Dim each) filled by still_valid
   std::vector<Index> group_;
@@ -361,19 +362,20 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   // Each run's bounding box, and the kd-tree over the boxes' centres.
   run_box_.resize(2 * Dim * runs);
   run_centre_.resize(Dim * runs);
+  run_half_diagonal_.resize(runs);
   double widest = 0.0;  // the largest half-diagonal
 #pragma omp parallel for schedule(static) reduction(max : widest)
   for (std::size_t run = 0; run < runs; ++run) {
-    double* lo = &run_box_[2 * Dim * run];
-    double* hi = lo + Dim;
-    double half_diagonal_sq = 0.0;
-    bounding_box<Dim>(x_built_.data(), runs_[run], runs_[run + 1], *reinterpret_cast<double(*)[Dim]>(lo),
-                      *reinterpret_cast<double(*)[Dim]>(hi));
+    double lo[Dim], hi[Dim], half_diagonal_sq = 0.0;
+    bounding_box<Dim>(x_built_.data(), runs_[run], runs_[run + 1], lo, hi);
     for (int a = 0; a < Dim; ++a) {
+      run_box_[2 * Dim * run + a] = lo[a];
+      run_box_[2 * Dim * run + Dim + a] = hi[a];
       run_centre_[Dim * run + a] = 0.5 * (lo[a] + hi[a]);
       half_diagonal_sq += 0.25 * (hi[a] - lo[a]) * (hi[a] - lo[a]);
     }
-    widest = std::max(widest, std::sqrt(half_diagonal_sq));
+    run_half_diagonal_[run] = std::sqrt(half_diagonal_sq);
+    widest = std::max(widest, run_half_diagonal_[run]);
   }
   tree_.build(run_centre_.data(), runs);
   list_.row_begin.assign(n + 1, 0);
@@ -398,22 +400,20 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
       const std::size_t first = runs_[run], last = runs_[run + 1];
       const double* lo = &run_box_[2 * Dim * run];
       const double* hi = lo + Dim;
-      const double* centre = &run_centre_[Dim * run];
-      double half_diagonal_sq = 0.0;
-      for (int a = 0; a < Dim; ++a) half_diagonal_sq += 0.25 * (hi[a] - lo[a]) * (hi[a] - lo[a]);
-      const double reach = (radius + std::sqrt(half_diagonal_sq) + widest) * (1.0 + 1e-12);
-      tree_.within(centre, reach * reach, mine.found);
+      const double reach = (radius + run_half_diagonal_[run] + widest) * (1.0 + 1e-12);
+      tree_.within(&run_centre_[Dim * run], reach * reach, mine.found);
       mine.near_runs.clear();
       for (const auto& [other, r2] : mine.found) {
         if (other < run) continue;
         const double* other_lo = &run_box_[2 * Dim * other];
         const double* other_hi = other_lo + Dim;
-        double gap_sq = 0.0;  // <= every squared distance between the boxes' points, as the filter rounds them
+        double gap_sq = 0.0;  // at most the squared distance of any two of the boxes' points
         for (int a = 0; a < Dim; ++a) {
           const double gap = std::max({0.0, other_lo[a] - hi[a], lo[a] - other_hi[a]});
           gap_sq += gap * gap;
         }
-        if (gap_sq < radius_sq) mine.near_runs.push_back(other);
+        // (the margin covers the rounding of both sums)
+        if (gap_sq < radius_sq * (1.0 + 1e-12)) mine.near_runs.push_back(other);
       }
       std::sort(mine.near_runs.begin(), mine.near_runs.end());
       // their points are the candidates, contiguous ranges of indices
