@@ -2,7 +2,9 @@
 // compiled for AVX-512 (-mavx512f/dq/vl), called only where the CPU has it.
 // The squared distance is summed over the axes in the same order, with the
 // same roundings, as the scalar filter (no fused multiply-add), so the two
-// keep the same partners.
+// keep the same partners. This file uses none of the header's inline
+// functions, so no AVX-512 copy of them can stand in for the scalar one at
+// link time (nm: the only weak symbols are filter_candidates_8).
 #include <immintrin.h>
 
 #include "neighbour/candidate_filter.hpp"

@@ -45,6 +45,31 @@ D8 gather(const double* field, __m256i index_times_stride) {
   return D8(_mm512_setr_pd(field[j[0]], field[j[1]], field[j[2]], field[j[3]], field[j[4]], field[j[5]], field[j[6]], field[j[7]]));
 }
 
+/// The Dim components of a vector field (Dim doubles per particle) for the
+/// 8 partners of `index`. In 2D each partner's two components are one 16-byte
+/// load, and two permutes split them: 10 instructions instead of 16 loads and
+/// 14 inserts.
+template <int Dim>
+void gather_vectors(const double* field, __m256i index, D8 (&out)[Dim]) {
+  const __m256i index_dim = _mm256_mullo_epi32(index, _mm256_set1_epi32(Dim));
+  if constexpr (Dim == 2) {
+    alignas(32) int j[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(j), index_dim);
+    __m512d low = _mm512_castpd128_pd512(_mm_loadu_pd(field + j[0]));  // partners 0-3, (c0, c1) each
+    low = _mm512_insertf64x2(low, _mm_loadu_pd(field + j[1]), 1);
+    low = _mm512_insertf64x2(low, _mm_loadu_pd(field + j[2]), 2);
+    low = _mm512_insertf64x2(low, _mm_loadu_pd(field + j[3]), 3);
+    __m512d high = _mm512_castpd128_pd512(_mm_loadu_pd(field + j[4]));  // partners 4-7
+    high = _mm512_insertf64x2(high, _mm_loadu_pd(field + j[5]), 1);
+    high = _mm512_insertf64x2(high, _mm_loadu_pd(field + j[6]), 2);
+    high = _mm512_insertf64x2(high, _mm_loadu_pd(field + j[7]), 3);
+    out[0] = D8(_mm512_permutex2var_pd(low, _mm512_setr_epi64(0, 2, 4, 6, 8, 10, 12, 14), high));
+    out[1] = D8(_mm512_permutex2var_pd(low, _mm512_setr_epi64(1, 3, 5, 7, 9, 11, 13, 15), high));
+  } else {
+    for (int k = 0; k < Dim; ++k) out[k] = gather(field + k, index_dim);
+  }
+}
+
 /// A per-particle record of N doubles (the form's factors) for 8 partners.
 template <class Record, class PackRecord>
 PackRecord gather_record(const Record* records, __m256i index) {
@@ -83,21 +108,19 @@ struct Rows {
     return p;
   }
 
-  /// Coordinate k of the partners in `live` lanes (index_dim = Dim j); the
-  /// other lanes are infinitely far away, so they never interact.
-  static D8 position(const Arrays& a, __m256i index_dim, __mmask8 live, int k) {
-    return D8(_mm512_mask_blend_pd(live, _mm512_set1_pd(std::numeric_limits<double>::infinity()),
-                                   gather(a.x + k, index_dim).v));
+  /// The positions of the partners in `live` lanes of `index`; the other
+  /// lanes are infinitely far away, so they never interact.
+  static void positions(const Arrays& a, __m256i index, __mmask8 live, D8 (&x)[Dim]) {
+    gather_vectors<Dim>(a.x, index, x);
+    for (int k = 0; k < Dim; ++k)
+      x[k] = D8(_mm512_mask_blend_pd(live, _mm512_set1_pd(std::numeric_limits<double>::infinity()), x[k].v));
   }
 
   /// The partners in `live` lanes of `index` (the others far away, j = 0).
   static PairPoint<D8, Dim, Form> points(const Arrays& a, __m256i index, __mmask8 live) {
     PairPoint<D8, Dim, Form> p;
-    const __m256i index_dim = _mm256_mullo_epi32(index, _mm256_set1_epi32(Dim));
-    for (int k = 0; k < Dim; ++k) {
-      p.x[k] = position(a, index_dim, live, k);
-      p.v[k] = gather(a.v + k, index_dim);
-    }
+    positions(a, index, live, p.x);
+    gather_vectors<Dim>(a.v, index, p.v);
     p.rho = gather(a.rho, index), p.h = gather(a.h, index), p.inv_h = gather(a.inv_h, index);
     p.sound_speed = gather(a.sound_speed, index), p.m = gather(a.m, index), p.volume = gather(a.volume, index);
     p.stress = gather(a.stress, index);
@@ -158,10 +181,10 @@ struct Rows {
           const int lanes = end - s >= 8 ? 8 : static_cast<int>(end - s);
           const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1);
           const __m256i j = _mm256_maskz_loadu_epi32(live, a.partner + s);
-          const __m256i j_dim = _mm256_mullo_epi32(j, _mm256_set1_epi32(Dim));
-          D8 r2 = 0.0;
+          D8 x_j[Dim], r2 = 0.0;
+          positions(a, j, live, x_j);
           for (int k = 0; k < Dim; ++k) {
-            const D8 x_ij = point_i.x[k] - position(a, j_dim, live, k);
+            const D8 x_ij = point_i.x[k] - x_j[k];
             r2 += x_ij * x_ij;
           }
           const __mmask8 inside = within_reach<Kernel>(r2, D8(point_i.h), gather(a.h, j)).m;
