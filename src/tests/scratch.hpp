@@ -1,14 +1,31 @@
 #pragma once
 // Scratch folders and decks for the driver tests. ctest runs test cases as
 // parallel processes, so every folder carries the process id: no test can
-// remove or rewrite another's files.
+// remove or rewrite another's files. A process removes its folders when it
+// exits.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace sph::test {
+
+/// The scratch folders this process made, removed at its exit.
+struct ScratchFolders {
+  std::vector<std::filesystem::path> made;
+  ~ScratchFolders() {
+    std::error_code ignored;
+    for (const auto& dir : made) std::filesystem::remove_all(dir, ignored);
+  }
+};
+inline ScratchFolders& scratch_folders() {
+  static ScratchFolders folders;
+  return folders;
+}
 
 /// An empty folder of the system's temporary directory, unique to `name` and
 /// this process.
@@ -17,6 +34,8 @@ inline std::filesystem::path scratch(const std::string& name) {
       std::filesystem::temp_directory_path() / ("sph_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  auto& made = scratch_folders().made;
+  if (std::find(made.begin(), made.end(), dir) == made.end()) made.push_back(dir);
   return dir;
 }
 
