@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "neighbour/avx512.hpp"
+
 namespace sph::neighbour {
 
 struct FilteredPartners {
@@ -40,24 +42,13 @@ inline FilteredPartners filter_candidates(const double* xi, const double* near, 
 
 /// The same with 8 candidates a step (AVX-512), bitwise the same result:
 /// defined for Dim 1-3 in candidate_filter_avx512.cpp where the build has it
-/// (SPH_AVX512); call only where vector_filter_supported().
+/// (SPH_AVX512); call only where avx512_supported().
 template <int Dim>
 FilteredPartners filter_candidates_8(const double* xi, const double* near, const std::uint32_t* candidates,
                                      std::size_t m, std::uint32_t i, std::uint32_t block_end, double radius_sq,
                                      std::uint32_t* local, std::uint32_t* remote);
 
-/// Whether this build has the 8-lane filter and this CPU runs it.
-inline bool vector_filter_supported() {
-#ifdef SPH_AVX512
-  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                          __builtin_cpu_supports("avx512vl");
-  return yes;
-#else
-  return false;
-#endif
-}
-
-/// The 8-lane filter when `vector` (which needs vector_filter_supported()),
+/// The 8-lane filter when `vector` (which needs avx512_supported()),
 /// else the scalar one.
 template <int Dim>
 inline FilteredPartners filter_candidates(bool vector, const double* xi, const double* near,

@@ -87,7 +87,7 @@ class VerletList {
   /// Use the 8-lane candidate filter where the CPU has it (the default); off,
   /// the scalar filter (the tests compare the two).
   void set_vector_filter(bool on) { vector_filter_ = on; }
-  bool vector_filter() const { return vector_filter_ && vector_filter_supported(); }
+  bool vector_filter() const { return vector_filter_ && avx512_supported(); }
 
   const HalfPairList& pairs() const { return list_; }
   double list_radius() const { return cutoff_built_ + skin_; }
@@ -386,7 +386,7 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   // Per-thread buffers live across builds: regrowing them every build costs
   // page faults that serialise the threads.
   if (scratch_.size() != static_cast<std::size_t>(threads)) scratch_.assign(threads, {});
-  const bool vector_filter = vector_filter_ && vector_filter_supported();
+  const bool vector_filter = this->vector_filter();
 #pragma omp parallel num_threads(threads)
   {
     Scratch& mine = scratch_[omp_get_thread_num()];

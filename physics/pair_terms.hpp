@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "neighbour/avx512.hpp"
 #include "physics/arithmetic.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/viscosity.hpp"
@@ -236,15 +237,7 @@ constexpr bool has_vector_rows() {
 #endif
 }
 
-/// Whether this CPU runs the AVX-512F rows.
-inline bool vector_rows_supported() {
-#ifdef SPH_AVX512
-  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                          __builtin_cpu_supports("avx512vl");
-  return yes;
-#else
-  return false;
-#endif
-}
+/// Whether this build has the 8-lane rows and this CPU runs them.
+inline bool vector_rows_supported() { return neighbour::avx512_supported(); }
 
 }  // namespace sph::physics

@@ -52,7 +52,7 @@ std::vector<double> random_points(std::size_t n, unsigned seed) {
 /// The candidate filters to test: the scalar one, and the 8-lane one where
 /// this build and CPU have it.
 std::vector<bool> filter_kinds() {
-  if (vector_filter_supported()) return {false, true};
+  if (avx512_supported()) return {false, true};
   WARN("the 8-lane (AVX-512) list filter is not available here: only the scalar filter is tested");
   return {false};
 }
@@ -134,7 +134,7 @@ void check_filters_agree() {
       }
       REQUIRE(std::vector<std::uint32_t>(local.begin(), local.begin() + n.local) == want_local);
       REQUIRE(std::vector<std::uint32_t>(remote.begin(), remote.begin() + n.remote) == want_remote);
-      if (!vector_filter_supported()) continue;
+      if (!avx512_supported()) continue;
       const auto n8 = filter_candidates<Dim>(true, xi, near.data(), index.data(), m, i, block_end, radius_sq,
                                              local8.data(), remote8.data());
       REQUIRE(n8.local == n.local);
@@ -146,12 +146,12 @@ void check_filters_agree() {
 }
 
 TEST_CASE("8-lane candidate filter keeps exactly the scalar filter's partners, in order", "[neighbour]") {
-  if (!vector_filter_supported()) WARN("the 8-lane (AVX-512) list filter is not available here");
+  if (!avx512_supported()) WARN("the 8-lane (AVX-512) list filter is not available here");
   check_filters_agree<1>();
   check_filters_agree<2>();
   check_filters_agree<3>();
   // and whole lists built with either are the same, slot for slot
-  if (!vector_filter_supported()) return;
+  if (!avx512_supported()) return;
   const std::size_t n = 3000;
   auto x = random_points<2>(n, 5);
   VerletList<2> scalar(0.01), vector(0.01);
