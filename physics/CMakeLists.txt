@@ -1,6 +1,6 @@
 # physics/: particle table, kernel, EOS, viscosity, the SPH equations, the
 # integrator, smoothing-length rules. Depends on neighbour/ (pair-list contract).
-add_library(sph_physics STATIC eos.cpp)
+add_library(sph_physics STATIC eos.cpp rate_evaluator_1d.cpp rate_evaluator_2d.cpp rate_evaluator_3d.cpp)
 target_include_directories(sph_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_physics PUBLIC sph_neighbour Eigen3::Eigen OpenMP::OpenMP_CXX)
 

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "neighbour/pair_list.hpp"
+#include "physics/choice.hpp"
 #include "physics/particles.hpp"
 
 namespace sph::physics {
@@ -84,5 +85,22 @@ class SummationDensity {
  private:
   std::vector<double> slots_, sum_;
 };
+
+}  // namespace sph::physics
+
+namespace sph::physics {
+
+/// Where rho comes from (numerics.density), resolved once at set-up.
+enum class DensityMode { continuity, summation };
+struct ContinuityDensity {
+  static constexpr Choice choice{"continuity", "integrate the continuity equation (3), the paper's"};
+  static constexpr DensityMode mode = DensityMode::continuity;
+};
+struct SummedDensity {
+  static constexpr Choice choice{"summation", "rho_i = sum_j m_j W_ij each cycle (cannot drift from the particles)"};
+  static constexpr DensityMode mode = DensityMode::summation;
+};
+/// Every density mode a deck can name; the first is the default.
+using DensityModes = TypeList<ContinuityDensity, SummedDensity>;
 
 }  // namespace sph::physics

@@ -7,6 +7,8 @@
 #include <string>
 #include <variant>
 
+#include "physics/choice.hpp"
+
 namespace sph::physics {
 
 struct EosState {
@@ -16,6 +18,7 @@ struct EosState {
 
 /// Ideal gas P = (gamma - 1) rho e (the paper's shock tube and explosion).
 struct IdealGas {
+  static constexpr Choice choice{"ideal_gas", "P = (gamma - 1) rho e (the paper's shock tube and explosion)"};
   double gamma = 1.4;
   EosState operator()(double rho, double e) const {
     const double p = (gamma - 1.0) * rho * e;
@@ -26,6 +29,7 @@ struct IdealGas {
 /// Isothermal gas P = P0 + c^2 (rho - rho0) (rho0 = P0 = 0 gives P = c^2 rho).
 /// The offset form lets two fluids of different c share a contact pressure.
 struct IsothermalGas {
+  static constexpr Choice choice{"isothermal", "P = P0 + c^2 (rho - rho0) (the paper's Rayleigh-Taylor fluids)"};
   double sound_speed = 1.0;
   double reference_density = 0.0;
   double reference_pressure = 0.0;
@@ -43,6 +47,7 @@ struct IsothermalGas {
 /// In tension (mu < 0) the cold term is k1 mu alone (T1 = k1, T2 = 0).
 /// c^2 is floored at (0.1 c0)^2 so that expanded states keep a sound speed.
 struct MieGruneisen {
+  static constexpr Choice choice{"mie_gruneisen", "the paper's eq. (9) with Table 1 metals (impacts, jet)"};
   enum class Form { consistent, literal };
   double k1 = 0, k2 = 0, k3 = 0;  ///< [Pa]
   double gamma0 = 0;              ///< Grüneisen Gamma

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "physics/arithmetic.hpp"
+#include "physics/choice.hpp"
 
 namespace sph::physics {
 
@@ -101,5 +102,63 @@ struct WendlandC2 : RadialKernel<WendlandC2<Dim>, Dim> {
     return -5.0 * u * u * u;
   }
 };
+
+}  // namespace sph::physics
+
+namespace sph::physics {
+
+/// Wendland C4 kernel (Wendland 1995; Dehnen & Aly, MNRAS 425 (2012) 1068,
+/// Table 1 with compact support H = 2h, u = r/H = q/2), for Dim = 2, 3:
+///   W(r,h) = sigma_d / h^d (1 - q/2)^6 (1 + 3q + 35/12 q^2),  q = r/h < 2,
+/// sigma_2 = 9/(4 pi), sigma_3 = 495/(256 pi) (Dehnen & Aly's 9/pi and
+/// 495/(32 pi) over 2^d). Smoother than C2 (C4 at the origin and the edge),
+/// positive Fourier transform (no pairing instability); its larger core wants
+/// more neighbours (Dehnen & Aly: h about 1.2-1.3 times the C2 value).
+template <int Dim>
+struct WendlandC4 : RadialKernel<WendlandC4<Dim>, Dim> {
+  static_assert(Dim == 2 || Dim == 3, "Wendland C4 is the 2D/3D kernel");
+  static constexpr double support = 2.0;
+  static constexpr double pi = 3.14159265358979323846;
+  static constexpr double sigma = Dim == 2 ? 9.0 / (4.0 * pi) : 495.0 / (256.0 * pi);
+
+  /// Shape w(q) = (1 - q/2)^6 (1 + 3q + 35/12 q^2): W(r, h) = norm(h) w(r/h).
+  template <class T>
+  static T shape(T q) {
+    const T u = max(1.0 - 0.5 * q, 0.0), u2 = u * u;  // 0 beyond the support
+    return u2 * u2 * u2 * (1.0 + q * (3.0 + (35.0 / 12.0) * q));
+  }
+  /// (1/q) dw/dq = -(14/3) (1 - q/2)^5 (1 + 5q/2), finite at q = 0 (inv_q unused).
+  template <class T>
+  static T shape_gradient(T q, T /*inv_q*/) {
+    const T u = max(1.0 - 0.5 * q, 0.0), u2 = u * u;
+    return (-14.0 / 3.0) * (u2 * u2 * u) * (1.0 + 2.5 * q);
+  }
+};
+
+// The kernel family of the registry (src/registry.hpp): one entry per kernel,
+// with the deck's name, a line of description and the dimensions it has.
+struct CubicSplineKernel {
+  static constexpr Choice choice{"cubic_spline", "Monaghan & Lattanzio (1985) cubic B-spline, the paper's [22]",
+                                 all_dimensions};
+  template <int Dim>
+  using type = CubicSpline<Dim>;
+};
+struct WendlandC2Kernel {
+  static constexpr Choice choice{"wendland_c2", "Wendland C2 (Dehnen & Aly 2012): no pairing instability",
+                                 dimensions(2, 3)};
+  template <int Dim>
+  using type = WendlandC2<Dim>;
+};
+struct WendlandC4Kernel {
+  static constexpr Choice choice{"wendland_c4",
+                                 "Wendland C4 (Dehnen & Aly 2012): smoother than C2, no pairing instability; "
+                                 "wants h ~ 1.25 times the C2 value",
+                                 dimensions(2, 3)};
+  template <int Dim>
+  using type = WendlandC4<Dim>;
+};
+
+/// Every kernel a deck can name (numerics.kernel); the first is the default.
+using Kernels = TypeList<CubicSplineKernel, WendlandC2Kernel, WendlandC4Kernel>;
 
 }  // namespace sph::physics

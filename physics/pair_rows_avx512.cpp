@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "physics/simd_avx512.hpp"
 #include "physics/kernel.hpp"
@@ -228,19 +229,31 @@ void vector_rows(const PairArrays<Dim, Form>& arrays, std::size_t first, std::si
   Rows<Dim, Form>::template run<Kernel, Viscosity, Symmetrisation>(arrays, first, last, viscosity, stress);
 }
 
-// Every 2D combination a PairRates can be built with.
-#define SPH_INSTANTIATE_ROWS(KERNEL, FORM, SYMMETRISATION)                                                           \
-  template void vector_rows<2, KERNEL, MonaghanViscosity, FORM, SYMMETRISATION>(                                \
-      const PairArrays<2, FORM>&, std::size_t, std::size_t, const MonaghanViscosity&, const PairStress&);
-#define SPH_INSTANTIATE_FORMS(KERNEL, SYMMETRISATION)             \
-  SPH_INSTANTIATE_ROWS(KERNEL, PaperForm, SYMMETRISATION)         \
-  SPH_INSTANTIATE_ROWS(KERNEL, VolumeForm, SYMMETRISATION)        \
-  SPH_INSTANTIATE_ROWS(KERNEL, InterfaceForm, SYMMETRISATION)
-SPH_INSTANTIATE_FORMS(CubicSpline<2>, MeanSmoothingLength)
-SPH_INSTANTIATE_FORMS(CubicSpline<2>, MeanKernel)
-SPH_INSTANTIATE_FORMS(WendlandC2<2>, MeanSmoothingLength)
-SPH_INSTANTIATE_FORMS(WendlandC2<2>, MeanKernel)
-#undef SPH_INSTANTIATE_FORMS
-#undef SPH_INSTANTIATE_ROWS
+// Every 2D combination a PairRates can be built with, from the registry's
+// lists (physics/kernel.hpp: Kernels, physics/pair_terms.hpp: PressureForms,
+// Symmetrisations): this function takes the address of each combination's
+// vector_rows, which makes this file compile them (and the only file: no
+// other sees the definition). It has external linkage so that it is always
+// emitted, and is never called (it would run AVX-512 code on any CPU); it
+// uses no library template, so no AVX-512 copy of one can reach the link.
+std::size_t list_vector_rows(void (**rows)(), std::size_t capacity) {
+  std::size_t count = 0;
+  for_each_choice<Kernels>([&](auto* kernel) {
+    using KernelEntry = std::remove_pointer_t<decltype(kernel)>;
+    if constexpr (KernelEntry::choice.supports(2) && has_vector_rows<2, MonaghanViscosity>()) {
+      using Kernel = typename KernelEntry::template type<2>;
+      for_each_choice<PressureForms>([&](auto* form) {
+        for_each_choice<Symmetrisations>([&](auto* symmetrisation) {
+          using Form = std::remove_pointer_t<decltype(form)>;
+          using Symmetrisation = std::remove_pointer_t<decltype(symmetrisation)>;
+          if (count < capacity)
+            rows[count] = reinterpret_cast<void (*)()>(&vector_rows<2, Kernel, MonaghanViscosity, Form, Symmetrisation>);
+          ++count;
+        });
+      });
+    }
+  });
+  return count;
+}
 
 }  // namespace sph::physics

@@ -12,6 +12,7 @@
 #include "neighbour/avx512.hpp"
 #include "physics/arithmetic.hpp"
 #include "physics/artificial_stress.hpp"
+#include "physics/choice.hpp"
 #include "physics/viscosity.hpp"
 
 namespace sph::physics {
@@ -21,6 +22,7 @@ namespace sph::physics {
 /// is (1/r) dW_ij/dr with one division (1/h_i, 1/h_j come hoisted per particle).
 /// (i) W_ij = W(r, (h_i + h_j)/2)  (Benz; used with constant h too)
 struct MeanSmoothingLength {
+  static constexpr Choice choice{"mean_h", "W(r, (h_i + h_j)/2) (Benz 1990)"};
   template <class Kernel, class T>
   static T grad_factor(T r, T hi, T hj, T /*inv_hi*/, T /*inv_hj*/) {
     const T h = 0.5 * (hi + hj), d = max(r, h);
@@ -34,6 +36,7 @@ struct MeanSmoothingLength {
 };
 /// (ii) W_ij = [W(r, h_i) + W(r, h_j)]/2  (Hernquist & Katz 1989)
 struct MeanKernel {
+  static constexpr Choice choice{"mean_kernel", "(W(r, h_i) + W(r, h_j))/2 (Hernquist & Katz 1989)"};
   template <class Kernel, class T>
   static T grad_factor(T r, T hi, T hj, T inv_hi, T inv_hj) {
     const T inv_r = 1.0 / max(r, min(hi, hj));  // exact wherever a kernel reads 1/q (r >= h)
@@ -60,6 +63,7 @@ struct PairPressure {
 
 /// Eqs. (4)-(5) as printed: P_i/rho_i^2 + P_j/rho_j^2.
 struct PaperForm {
+  static constexpr Choice choice{"paper", "eqs. (4)-(5) as printed: P_i/rho_i^2 + P_j/rho_j^2"};
   template <class T>
   struct Factors {
     T p_over_rho2;
@@ -73,6 +77,8 @@ struct PaperForm {
 
 /// (P_i + P_j)/(rho_i rho_j): work_i = P_i/(rho_i rho_j) is P_i/rho_i^2 drho_i/dt of (3).
 struct VolumeForm {
+  static constexpr Choice choice{"volume",
+                                 "(P_i + P_j)/(rho_i rho_j): the p dV of eq. (3) across density jumps (shocked solids)"};
   template <class T>
   struct Factors {
     T p_over_rho, inv_rho;
@@ -98,6 +104,9 @@ struct VolumeForm {
 /// symmetric form. In the pair loop's units (times m_j, m_i):
 /// momentum = (V_i^2 + V_j^2) P_ij / (m_i m_j).
 struct InterfaceForm {
+  static constexpr Choice choice{"interface",
+                                 "Hu & Adams (2006) density-weighted pair pressure: hydrostatic rest across density "
+                                 "jumps (its energy term is not the p dV of eq. 3 across a jump)"};
   template <class T>
   struct Factors {
     T p, rho, v2_over_m, inv_m;  // v2_over_m = V^2/m = m/rho^2
@@ -110,6 +119,11 @@ struct InterfaceForm {
     return {work_i + work_j, work_i, work_j};
   }
 };
+
+/// Every pressure-term form a deck can name (numerics.formulation); the first is the default.
+using PressureForms = TypeList<PaperForm, VolumeForm, InterfaceForm>;
+/// Every kernel symmetrisation (numerics.kernel_symmetrisation); the first is the default.
+using Symmetrisations = TypeList<MeanSmoothingLength, MeanKernel>;
 
 /// One particle as the pair terms read it: its state and the per-particle
 /// factors of phase 0 (1/h, m/rho, the artificial stress R, the form's factors).

@@ -15,12 +15,14 @@
 #include <vector>
 
 #include "neighbour/pair_list.hpp"
+#include "physics/choice.hpp"
 #include "physics/particles.hpp"
 
 namespace sph::physics {
 
 /// h stays as set up (the paper's 2D runs).
 struct ConstantSmoothingLength {
+  static constexpr Choice choice{"constant", "h stays as set up (the paper's 2D runs)"};
   template <int Dim>
   void rates(Particles<Dim>& p) const {
     std::fill(p.dh_dt.begin(), p.dh_dt.end(), 0.0);
@@ -36,6 +38,7 @@ struct ConstantSmoothingLength {
 /// So d/dt (h rho^(1/d)) = 0: h follows the density as h ~ rho^(-1/d), and h is
 /// integrated by the same leapfrog as rho.
 struct BenzSmoothingLength {
+  static constexpr Choice choice{"benz", "dh/dt = (h/d) div v (Benz 1990), integrated with rho"};
   template <int Dim>
   void rates(Particles<Dim>& p) const {
     const std::size_t n = p.real();
@@ -58,6 +61,7 @@ struct BenzSmoothingLength {
 /// W_ij = [W(r, h_i) + W(r, h_j)]/2 by default (Hernquist & Katz), chosen in
 /// the deck (numerics.kernel_symmetrisation).
 struct SteinmetzMullerSmoothingLength {
+  static constexpr Choice choice{"steinmetz_muller", "neighbour-number control towards N_s (Steinmetz & Muller 1993)"};
   double target_neighbours = 0.0;  ///< N_s; 0 = the median count of the initial state
   std::vector<int> count;          ///< scratch: N_i
 
@@ -111,6 +115,7 @@ struct SteinmetzMullerSmoothingLength {
 /// the neighbour lists use the cutoff 2 max_i h_i for every particle.
 /// The constants are taken from the state of the first call (set-up).
 struct DensitySmoothingLength {
+  static constexpr Choice choice{"density", "h rho^(1/d) kept at its initial value, set each cycle"};
   double max_factor = 0.0;      ///< k; 0 = no limit
   std::vector<double> h0, h_rho;  ///< h_i(0) and h_i(0) rho_i(0)^(1/d), by particle id
 

@@ -4,10 +4,29 @@
 #include <stdexcept>
 #include <variant>
 
+#include "physics/choice.hpp"
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
 
 namespace sph::driver {
+
+// Block shapes (block.shape) and initial perturbations (perturbation.kind),
+// as registry entries (src/registry.hpp).
+struct LatticeBlock {
+  static constexpr physics::Choice choice{
+      "lattice", "count[0] x count[1] (x count[2]) particles, cell-centred from lower, optionally rotated (2D)"};
+};
+struct RingsBlock {
+  static constexpr physics::Choice choice{"rings", "concentric rings of equally spaced particles about centre",
+                                          physics::dimensions(2)};
+};
+using BlockShapes = physics::TypeList<LatticeBlock, RingsBlock>;
+
+struct RayleighTaylorPerturbation {
+  static constexpr physics::Choice choice{"rayleigh_taylor", "the paper's divergence-free interface mode (§1.2)",
+                                          physics::dimensions(2)};
+};
+using Perturbations = physics::TypeList<RayleighTaylorPerturbation>;
 
 namespace detail {
 

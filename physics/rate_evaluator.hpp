@@ -1,0 +1,52 @@
+#pragma once
+// The rate evaluators: the one part of a cycle compiled per combination of
+// kernel x pressure-term form x kernel symmetrisation (the template policies
+// of the pair loop). The run loop (src/simulation.hpp) is compiled once per
+// dimension and holds one RateEvaluator<Dim>, chosen at set-up by
+// make_rate_evaluator from the deck's names; its virtual functions are called
+// a few times per cycle, never per particle or pair. Every combination that
+// the lists of physics/kernel.hpp and physics/pair_terms.hpp allow in Dim is
+// instantiated by that one function (physics/rate_evaluator.cpp), from the
+// same lists that give the deck its allowed values.
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "neighbour/pair_list.hpp"
+#include "physics/artificial_stress.hpp"
+#include "physics/choice.hpp"
+#include "physics/particles.hpp"
+#include "physics/viscosity.hpp"
+
+namespace sph::physics {
+
+template <int Dim>
+class RateEvaluator {
+ public:
+  virtual ~RateEvaluator() = default;
+  /// Eqs. (3)-(5): p.dv_dt, p.drho_dt, p.de_dt (physics/equations.hpp).
+  virtual void pair_rates(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const MonaghanViscosity& viscosity,
+                          const PressureTerms& terms) = 0;
+  /// rho_i = sum_j m_j W_ij over the real particles (physics/density.hpp).
+  virtual void summation_density(Particles<Dim>& p, const neighbour::HalfPairList& pairs) = 0;
+  /// The kernel's support in units of h (W = 0 for r >= support h).
+  virtual double support() const = 0;
+  /// Whether the pair rates take 8 partners per step; set_vectorised(false) forces the scalar rows.
+  virtual bool vectorised() const = 0;
+  virtual void set_vectorised(bool on) = 0;
+};
+
+/// The names of one combination, as the deck gives them (resolved by the registry).
+struct RateChoice {
+  std::string kernel, formulation, symmetrisation;
+};
+
+/// The evaluator for the combination `choice` names; std::invalid_argument
+/// for a name no list has or a kernel without this dimension (the deck has
+/// refused both before this is called).
+template <int Dim>
+std::unique_ptr<RateEvaluator<Dim>> make_rate_evaluator(const RateChoice& choice);
+
+}  // namespace sph::physics

@@ -1,0 +1,65 @@
+#pragma once
+// Every rate evaluator: kernel x pressure form x symmetrisation, for each
+// dimension the kernel has, generated from the lists (physics/kernel.hpp:
+// Kernels, physics/pair_terms.hpp: PressureForms, Symmetrisations). Included
+// only by physics/rate_evaluator_{1,2,3}d.cpp, one dimension each (three
+// files, so a parallel build compiles them side by side).
+#include "physics/rate_evaluator.hpp"
+
+#include <type_traits>
+
+#include "physics/density.hpp"
+#include "physics/equations.hpp"
+#include "physics/kernel.hpp"
+#include "physics/pair_terms.hpp"
+
+namespace sph::physics {
+
+namespace {
+
+template <int Dim, class Kernel, class Form, class Symmetrisation>
+class Rates final : public RateEvaluator<Dim> {
+ public:
+  void pair_rates(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const MonaghanViscosity& viscosity,
+                  const PressureTerms& terms) override {
+    pair_.compute(p, pairs, viscosity, terms);
+  }
+  void summation_density(Particles<Dim>& p, const neighbour::HalfPairList& pairs) override {
+    summation_.compute(p, pairs);
+  }
+  double support() const override { return Kernel::support; }
+  bool vectorised() const override { return pair_.vectorised(); }
+  void set_vectorised(bool on) override { pair_.set_vectorised(on); }
+
+ private:
+  PairRates<Dim, Kernel, MonaghanViscosity, Form, Symmetrisation> pair_;
+  SummationDensity<Dim, Kernel, Symmetrisation> summation_;
+};
+
+template <class T>
+using Tag = std::remove_pointer_t<T>;
+
+}  // namespace
+
+template <int Dim>
+std::unique_ptr<RateEvaluator<Dim>> make_rate_evaluator(const RateChoice& choice) {
+  std::unique_ptr<RateEvaluator<Dim>> out;
+  const bool kernel_known = dispatch_choice<Kernels>(choice.kernel, [&](auto* kernel) {
+    using KernelEntry = Tag<decltype(kernel)>;
+    if constexpr (KernelEntry::choice.supports(Dim)) {
+      using Kernel = typename KernelEntry::template type<Dim>;
+      dispatch_choice<PressureForms>(choice.formulation, [&](auto* form) {
+        dispatch_choice<Symmetrisations>(choice.symmetrisation, [&](auto* symmetrisation) {
+          out = std::make_unique<Rates<Dim, Kernel, Tag<decltype(form)>, Tag<decltype(symmetrisation)>>>();
+        });
+      });
+    }
+  });
+  if (!out)
+    throw std::invalid_argument("no rate evaluator for kernel '" + choice.kernel + "' (" +
+                                (kernel_known ? "known" : "unknown") + "), formulation '" + choice.formulation +
+                                "', symmetrisation '" + choice.symmetrisation + "' in " + std::to_string(Dim) + "D");
+  return out;
+}
+
+}  // namespace sph::physics
