@@ -31,16 +31,16 @@ int main(int argc, char** argv) {
     namespace ph = sph::physics;
     const auto deck = sph::driver::load_deck(deck_file, overrides);
     omp_set_num_threads(threads);
-    sph::driver::Simulation<2, ph::CubicSpline<2>, ph::VolumeForm> sim(deck);
+    sph::driver::Simulation<2> sim(deck);
     for (long c = 0; c < cycles; ++c) sim.advance(sim.time_step());
     auto& p = sim.particles();
     const auto& pairs = sim.neighbours().pairs();
-    ph::PairRates<2, ph::CubicSpline<2>, ph::MonaghanViscosity, ph::VolumeForm> rates;
+    ph::RateEvaluator<2>& rates = sim.rates();  // the deck's kernel, form and symmetrisation
     auto time = [&](bool vectorised) {
       rates.set_vectorised(vectorised);
-      rates.compute(p, pairs, deck.viscosity, deck.pressure_terms);  // warm
+      rates.pair_rates(p, pairs, deck.viscosity, deck.pressure_terms);  // warm
       const double t0 = omp_get_wtime();
-      for (int k = 0; k < repeat; ++k) rates.compute(p, pairs, deck.viscosity, deck.pressure_terms);
+      for (int k = 0; k < repeat; ++k) rates.pair_rates(p, pairs, deck.viscosity, deck.pressure_terms);
       return 1e3 * (omp_get_wtime() - t0) / repeat;
     };
     std::printf("particles %zu, list pairs %zu (remote %zu), threads %d, vector rows %s\n", p.size(), pairs.pairs(),

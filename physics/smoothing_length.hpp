@@ -20,9 +20,16 @@
 
 namespace sph::physics {
 
+/// The deck's parameters of the rules, each rule taking what it uses (make()).
+struct SmoothingLengthParameters {
+  double target_neighbours = 0.0;  ///< steinmetz_muller: N_s (0: from the initial state)
+  double max_factor = 0.0;         ///< density: h_i <= max_factor h_i(0) (0: no limit)
+};
+
 /// h stays as set up (the paper's 2D runs).
 struct ConstantSmoothingLength {
   static constexpr Choice choice{"constant", "h stays as set up (the paper's 2D runs)"};
+  static ConstantSmoothingLength make(const SmoothingLengthParameters&) { return {}; }
   template <int Dim>
   void rates(Particles<Dim>& p) const {
     std::fill(p.dh_dt.begin(), p.dh_dt.end(), 0.0);
@@ -39,6 +46,7 @@ struct ConstantSmoothingLength {
 /// integrated by the same leapfrog as rho.
 struct BenzSmoothingLength {
   static constexpr Choice choice{"benz", "dh/dt = (h/d) div v (Benz 1990), integrated with rho"};
+  static BenzSmoothingLength make(const SmoothingLengthParameters&) { return {}; }
   template <int Dim>
   void rates(Particles<Dim>& p) const {
     const std::size_t n = p.real();
@@ -64,6 +72,7 @@ struct SteinmetzMullerSmoothingLength {
   static constexpr Choice choice{"steinmetz_muller", "neighbour-number control towards N_s (Steinmetz & Muller 1993)"};
   double target_neighbours = 0.0;  ///< N_s; 0 = the median count of the initial state
   std::vector<int> count;          ///< scratch: N_i
+  static SteinmetzMullerSmoothingLength make(const SmoothingLengthParameters& q) { return {q.target_neighbours, {}}; }
 
   template <int Dim>
   void rates(Particles<Dim>& p) const {
@@ -118,6 +127,7 @@ struct DensitySmoothingLength {
   static constexpr Choice choice{"density", "h rho^(1/d) kept at its initial value, set each cycle"};
   double max_factor = 0.0;      ///< k; 0 = no limit
   std::vector<double> h0, h_rho;  ///< h_i(0) and h_i(0) rho_i(0)^(1/d), by particle id
+  static DensitySmoothingLength make(const SmoothingLengthParameters& q) { return {q.max_factor, {}, {}}; }
 
   template <int Dim>
   void rates(Particles<Dim>& p) const {

@@ -8,11 +8,11 @@ namespace {
 
 template <int Dim>
 RunReport run_dim(const Deck& deck, const RunOptions& options) {
-  return with_simulation<Dim>(deck, [&](auto& sim) {
-    const auto r = sim.run(options);
-    return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().real(), r.shares, r.neighbour_builds, r.pairs,
-                     r.vector_rows};
-  });
+  Simulation<Dim> sim(deck);
+  const RunResult<Dim> r = sim.run(options);
+  if (r.failure) throw *r.failure;
+  return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().real(), r.shares, r.neighbour_builds, r.pairs,
+                   r.vector_rows};
 }
 
 }  // namespace

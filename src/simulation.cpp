@@ -6,6 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
 #include <sstream>
 
 #include "output/pvd_series.hpp"
@@ -33,31 +37,60 @@ output::JsonObject totals_json(const physics::Totals<Dim>& t) {
 
 }  // namespace
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-Simulation<Dim, Kernel, Form, Symmetrisation>::Simulation(const Deck& deck)
-    : deck_(deck), p_(particles_from_deck<Dim>(deck)) {
-  for (const MaterialSpec& m : deck_.materials) {
+namespace {
+
+/// The alternative of a registered variant (or type list) that `name` names,
+/// made by `make(tag)`; the deck has checked the name against the registry.
+template <class Variant, class Make>
+Variant choose(const std::string& name, Make&& make) {
+  std::optional<Variant> out;
+  if (!physics::dispatch_choice<Variant>(name, [&](auto* tag) { out.emplace(make(tag)); }))
+    throw std::logic_error("'" + name + "' is not registered (the deck should have refused it)");
+  return *out;
+}
+
+}  // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck)) {
+  settings_.courant = deck.courant;
+  settings_.viscosity = deck.viscosity;
+  settings_.pressure_terms = deck.pressure_terms;
+  physics::dispatch_choice<physics::DensityModes>(
+      deck.density, [&](auto* mode) { settings_.density = std::remove_pointer_t<decltype(mode)>::mode; });
+  plan_.end_time = deck.end_time;
+  plan_.max_steps = deck.max_steps;
+  plan_.output_enabled = deck.output_enabled;
+  plan_.output_directory = deck.output_directory;
+  plan_.output_interval = deck.output_interval;
+  plan_.output_times = deck.output_times;
+  plan_.stem = deck.file.stem().string();
+  plan_.deck_file = deck.file.string();
+  plan_.title = deck.title;
+  for (const MaterialSpec& m : deck.materials) {
+    material_names_.push_back(m.name);
     eos_.push_back(m.eos);
     spall_.push_back(m.spall);
   }
-  if (deck_.smoothing_length_rule == "benz") smoothing_rule_ = physics::BenzSmoothingLength{};
-  if (deck_.smoothing_length_rule == "steinmetz_muller")
-    smoothing_rule_ = physics::SteinmetzMullerSmoothingLength{deck_.target_neighbours, {}};
-  if (deck_.smoothing_length_rule == "density")
-    smoothing_rule_ = physics::DensitySmoothingLength{deck_.max_smoothing_length_factor, {}, {}};
+  rates_ = physics::make_rate_evaluator<Dim>({deck.kernel, deck.formulation, deck.kernel_symmetrisation});
+  support_ = rates_->support();
+  const physics::SmoothingLengthParameters rule_parameters{deck.target_neighbours, deck.max_smoothing_length_factor};
+  smoothing_rule_ = choose<physics::SmoothingLengthRule>(deck.smoothing_length_rule, [&](auto* rule) {
+    return std::remove_pointer_t<decltype(rule)>::make(rule_parameters);
+  });
   using Vec = typename physics::Particles<Dim>::Vec;
   auto vec = [](const std::vector<double>& v) {
     Vec out = Vec::Zero();
     for (int a = 0; a < Dim && a < static_cast<int>(v.size()); ++a) out[a] = v[a];
     return out;
   };
-  for (const BoundarySpec& b : deck_.boundaries) {
+  for (const BoundarySpec& b : deck.boundaries) {
     if (b.type == "wall") boundaries_.planes.push_back({vec(b.point), vec(b.normal)});
     if (b.type == "circle_wall") boundaries_.circles.push_back({vec(b.centre), b.radius});
     if (b.type == "periodic") boundaries_.periodic.push_back({b.axis, b.lower, b.upper});
   }
-  boundaries_.gravity = vec(deck_.gravity);
-  neighbours_.set_skin(deck_.neighbour_skin * interaction_radius());
+  boundaries_.gravity = vec(deck.gravity);
+  neighbours_.set_skin(deck.neighbour_skin * interaction_radius());
   // Images are made for the particles within cutoff + skin of a boundary (and
   // periodic wrapping happens at a rebuild): with boundaries, the list must
   // also be rebuilt once any particle has moved a skin.
@@ -65,31 +98,31 @@ Simulation<Dim, Kernel, Form, Symmetrisation>::Simulation(const Deck& deck)
                                        !boundaries_.periodic.empty());
   evaluate();
   // A rule that measures the initial state (Steinmetz–Müller's N_s) does so here.
-  std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), Kernel::support); }, smoothing_rule_);
+  std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), support_); }, smoothing_rule_);
   check_state();
 }
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-double Simulation<Dim, Kernel, Form, Symmetrisation>::interaction_radius() const {
+template <int Dim>
+double Simulation<Dim>::interaction_radius() const {
   double h_max = 0.0;
   const std::size_t n = p_.h.size();
 #pragma omp parallel for schedule(static) reduction(max : h_max)
   for (std::size_t i = 0; i < n; ++i) h_max = std::max(h_max, p_.h[i]);
-  return Kernel::support * h_max;
+  return support_ * h_max;
 }
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-double Simulation<Dim, Kernel, Form, Symmetrisation>::remote_share() const {
+template <int Dim>
+double Simulation<Dim>::remote_share() const {
   const auto& pairs = neighbours_.pairs();
   return pairs.pairs() ? static_cast<double>(pairs.remote_pairs()) / static_cast<double>(pairs.pairs()) : 0.0;
 }
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
+template <int Dim>
+void Simulation<Dim>::evaluate() {
   const double t0 = omp_get_wtime();
   // With summation density the predicted rho is replaced below, and the EOS
   // (with its spall cut-off, which fails particles for good) follows it there.
-  const bool summation = deck_.density == "summation";
+  const bool summation = settings_.density == physics::DensityMode::summation;
   if (!summation) physics::update_eos(p_, eos_, spall_);
   const double t1 = omp_get_wtime();
   const double cutoff = interaction_radius();
@@ -112,13 +145,13 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
     if (reorder) remote_share_ordered_ = remote_share();
   }
   if (summation) {  // rho from the particles, then the EOS (and cut-off) and the images follow
-    summation_.compute(p_, neighbours_.pairs());
+    rates_->summation_density(p_, neighbours_.pairs());
     physics::update_eos(p_, eos_, spall_);
     boundaries_.update_images(p_);
     rho_summed_.assign(p_.rho.begin(), p_.rho.begin() + static_cast<std::ptrdiff_t>(p_.real()));
   }
   const double t2 = omp_get_wtime();
-  pair_rates_.compute(p_, neighbours_.pairs(), deck_.viscosity, deck_.pressure_terms);
+  rates_->pair_rates(p_, neighbours_.pairs(), settings_.viscosity, settings_.pressure_terms);
   boundaries_.add_body_force(p_);
   std::visit([&](const auto& rule) { rule.rates(p_); }, smoothing_rule_);
   const double t3 = omp_get_wtime();
@@ -127,16 +160,16 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::evaluate() {
   shares_.pair += t3 - t2;
 }
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-void Simulation<Dim, Kernel, Form, Symmetrisation>::advance(double dt) {
+template <int Dim>
+void Simulation<Dim>::advance(double dt) {
   const double t0 = omp_get_wtime();
   double inside = shares_.neighbour + shares_.pair + shares_.integrate;
   integrator_.step(p_, dt, [this](physics::Particles<Dim>&) { evaluate(); });
   // Summation density: the evaluation summed rho at x_{n+1}, which the final
   // kick does not move; the kick's continuity increment is discarded.
-  if (deck_.density == "summation") std::copy(rho_summed_.begin(), rho_summed_.end(), p_.rho.begin());
+  if (settings_.density == physics::DensityMode::summation) std::copy(rho_summed_.begin(), rho_summed_.end(), p_.rho.begin());
   wall_reflections_ += boundaries_.enforce_walls(p_);
-  std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), Kernel::support); }, smoothing_rule_);
+  std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), support_); }, smoothing_rule_);
   physics::update_eos(p_, eos_, spall_);
   time_ += dt;
   ++step_;
@@ -145,29 +178,29 @@ void Simulation<Dim, Kernel, Form, Symmetrisation>::advance(double dt) {
   shares_.integrate += omp_get_wtime() - t0 - inside;
 }
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-void Simulation<Dim, Kernel, Form, Symmetrisation>::check_state() const {
+template <int Dim>
+void Simulation<Dim>::check_state() const {
   if (const auto bad = physics::find_bad_particle(p_)) {
     std::ostringstream msg;
     msg.precision(6);
     msg << "state is not physical at step " << step_ << ", t = " << time_ << " s: particle id " << p_.id[bad->index]
-        << " (material '" << deck_.materials[p_.material[bad->index]].name << "', at";
+        << " (material '" << material_names_[p_.material[bad->index]] << "', at";
     for (int a = 0; a < Dim; ++a) msg << (a ? ", " : " (") << p_.x[bad->index][a];
     msg << ") m) has " << bad->field << " = " << bad->value;
     throw RunError(msg.str());
   }
 }
 
-template <int Dim, class Kernel, class Form, class Symmetrisation>
-RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptions& options) {
+template <int Dim>
+RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   namespace fs = std::filesystem;
   RunResult<Dim> result;
   const double wall0 = omp_get_wtime();
   shares_ = TimeShares{};
-  const long max_steps = options.max_steps.value_or(deck_.max_steps);
-  const fs::path dir = options.out.value_or(deck_.output_directory);
-  const bool snapshots = deck_.output_enabled && !options.no_output;
-  const std::string stem = deck_.file.stem().string();
+  const long max_steps = options.max_steps.value_or(plan_.max_steps);
+  const fs::path dir = options.out.value_or(plan_.output_directory);
+  const bool snapshots = plan_.output_enabled && !options.no_output;
+  const std::string& stem = plan_.stem;
   fs::create_directories(dir);
   std::optional<output::PvdSeries> series;
   if (snapshots) series.emplace(dir / (stem + ".pvd"));
@@ -183,25 +216,24 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   };
 
   result.start = physics::totals(p_);
-  std::string status = "completed";
   int next_output = 1;
-  const double end = deck_.end_time;
+  const double end = plan_.end_time;
   const double eps = 1e-12 * end;
-  std::vector<double> extra_times = deck_.output_times;
+  std::vector<double> extra_times = plan_.output_times;
   std::sort(extra_times.begin(), extra_times.end());
   std::size_t next_extra = 0;
   while (next_extra < extra_times.size() && extra_times[next_extra] <= eps) ++next_extra;
   try {
     if (snapshots) write_snapshot();
     while (time_ < end - eps && step_ < max_steps) {
-      double next_time = std::min(end, next_output * deck_.output_interval);
+      double next_time = std::min(end, next_output * plan_.output_interval);
       if (next_extra < extra_times.size()) next_time = std::min(next_time, extra_times[next_extra]);
       double dt = time_step();
       if (time_ + dt > next_time - eps) dt = next_time - time_;
       advance(dt);
       if (time_ >= next_time - eps) {
         if (snapshots) write_snapshot();
-        while (next_output * deck_.output_interval <= time_ + eps) ++next_output;
+        while (next_output * plan_.output_interval <= time_ + eps) ++next_output;
         while (next_extra < extra_times.size() && extra_times[next_extra] <= time_ + eps) ++next_extra;
       }
       if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
@@ -210,7 +242,7 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
     }
     if (snapshots && (series->entries().empty() || series->entries().back().first < time_)) write_snapshot();
   } catch (const RunError& e) {
-    status = std::string("failed: ") + e.what();
+    result.failure = e;
   }
 
   result.steps = step_;
@@ -221,18 +253,18 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   result.shares = shares_;
   result.neighbour_builds = neighbours_.builds();
   result.pairs = neighbours_.pairs().pairs();
-  result.vector_rows = pair_rates_.vectorised();
+  result.vector_rows = rates_->vectorised();
 
   output::JsonObject summary;
-  summary.set("deck", deck_.file.string());
-  summary.set("title", deck_.title);
-  summary.set("status", status);
+  summary.set("deck", plan_.deck_file);
+  summary.set("title", plan_.title);
+  summary.set("status", result.failure ? std::string("failed: ") + result.failure->what() : std::string("completed"));
   summary.set("dimension", static_cast<long>(Dim));
   summary.set("particles", static_cast<long>(p_.real()));
   summary.set("threads", static_cast<long>(omp_get_max_threads()));
   summary.set("steps", result.steps);
   summary.set("time", result.time);
-  summary.set("end_time", deck_.end_time);
+  summary.set("end_time", plan_.end_time);
   summary.set("wall_seconds", result.wall_seconds);
   summary.set("cycles_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0);
   summary.set("particle_cycles_per_second",
@@ -252,34 +284,12 @@ RunResult<Dim> Simulation<Dim, Kernel, Form, Symmetrisation>::run(const RunOptio
   summary.set("start", totals_json(result.start));
   summary.set("end", totals_json(result.end));
   output::write_json_atomically(dir / "summary.json", summary);
-  if (status != "completed") throw RunError(status.substr(8));
   return result;
 }
 
 
-template class Simulation<1, physics::CubicSpline<1>, physics::PaperForm, physics::MeanSmoothingLength>;
-template class Simulation<1, physics::CubicSpline<1>, physics::PaperForm, physics::MeanKernel>;
-template class Simulation<1, physics::CubicSpline<1>, physics::VolumeForm, physics::MeanSmoothingLength>;
-template class Simulation<1, physics::CubicSpline<1>, physics::VolumeForm, physics::MeanKernel>;
-template class Simulation<1, physics::CubicSpline<1>, physics::InterfaceForm, physics::MeanSmoothingLength>;
-template class Simulation<1, physics::CubicSpline<1>, physics::InterfaceForm, physics::MeanKernel>;
-template class Simulation<2, physics::CubicSpline<2>, physics::PaperForm, physics::MeanSmoothingLength>;
-template class Simulation<2, physics::CubicSpline<2>, physics::PaperForm, physics::MeanKernel>;
-template class Simulation<2, physics::CubicSpline<2>, physics::VolumeForm, physics::MeanSmoothingLength>;
-template class Simulation<2, physics::CubicSpline<2>, physics::VolumeForm, physics::MeanKernel>;
-template class Simulation<2, physics::CubicSpline<2>, physics::InterfaceForm, physics::MeanSmoothingLength>;
-template class Simulation<2, physics::CubicSpline<2>, physics::InterfaceForm, physics::MeanKernel>;
-template class Simulation<3, physics::CubicSpline<3>, physics::PaperForm, physics::MeanSmoothingLength>;
-template class Simulation<3, physics::CubicSpline<3>, physics::PaperForm, physics::MeanKernel>;
-template class Simulation<3, physics::CubicSpline<3>, physics::VolumeForm, physics::MeanSmoothingLength>;
-template class Simulation<3, physics::CubicSpline<3>, physics::VolumeForm, physics::MeanKernel>;
-template class Simulation<3, physics::CubicSpline<3>, physics::InterfaceForm, physics::MeanSmoothingLength>;
-template class Simulation<3, physics::CubicSpline<3>, physics::InterfaceForm, physics::MeanKernel>;
-template class Simulation<2, physics::WendlandC2<2>, physics::PaperForm, physics::MeanSmoothingLength>;
-template class Simulation<2, physics::WendlandC2<2>, physics::VolumeForm, physics::MeanSmoothingLength>;
-template class Simulation<2, physics::WendlandC2<2>, physics::InterfaceForm, physics::MeanSmoothingLength>;
-template class Simulation<3, physics::WendlandC2<3>, physics::PaperForm, physics::MeanSmoothingLength>;
-template class Simulation<3, physics::WendlandC2<3>, physics::VolumeForm, physics::MeanSmoothingLength>;
-template class Simulation<3, physics::WendlandC2<3>, physics::InterfaceForm, physics::MeanSmoothingLength>;
+template class Simulation<1>;
+template class Simulation<2>;
+template class Simulation<3>;
 
 }  // namespace sph::driver

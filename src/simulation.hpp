@@ -6,22 +6,23 @@
 //   -> finiteness check -> snapshot when due.
 #include <cstdint>
 #include <filesystem>
-#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "neighbour/spatial_order.hpp"
 #include "neighbour/verlet_list.hpp"
+#include "physics/artificial_stress.hpp"
 #include "physics/boundaries.hpp"
 #include "physics/density.hpp"
-#include "physics/equations.hpp"
 #include "physics/integrator.hpp"
-#include "physics/kernel.hpp"
 #include "physics/particles.hpp"
+#include "physics/rate_evaluator.hpp"
 #include "physics/smoothing_length.hpp"
 #include "physics/state_update.hpp"
 #include "physics/viscosity.hpp"
+#include "output/summary_json.hpp"
 #include "src/deck.hpp"
 
 namespace sph::driver {
@@ -56,34 +57,67 @@ struct RunResult {
   bool vector_rows = false;  ///< the pair rates ran the 8-lane rows (physics/pair_rows_avx512.cpp)
   physics::Totals<Dim> start, end;
   std::vector<std::filesystem::path> snapshots;
+  /// Set when the run stopped on a non-physical state (everything up to the
+  /// last snapshot and summary.json is written); empty when it completed.
+  std::optional<RunError> failure;
 };
 
-template <int Dim, class Kernel = physics::CubicSpline<Dim>, class Form = physics::PaperForm,
-          class Symmetrisation = physics::MeanSmoothingLength>
+/// What the cycle reads of the deck, resolved once at set-up: no deck string
+/// is looked at after the constructor.
+struct CycleSettings {
+  double courant = 0.0;
+  physics::DensityMode density = physics::DensityMode::continuity;
+  physics::MonaghanViscosity viscosity;
+  physics::PressureTerms pressure_terms;
+};
+
+/// What run() reads of the deck: end, output cadence and where the files go.
+struct RunPlan {
+  double end_time = 0.0;
+  long max_steps = 0;
+  bool output_enabled = true;
+  std::filesystem::path output_directory;
+  double output_interval = 0.0;
+  std::vector<double> output_times;
+  std::string stem;   ///< the deck file's stem: file names of the series
+  std::string deck_file, title;
+  std::string resolved_toml;      ///< the resolved deck (src/deck.hpp: resolved_toml)
+  output::JsonObject resolved;    ///< the same for summary.json
+};
+
+/// The run loop, compiled once per dimension. The choices that are template
+/// policies of the pair loop (kernel, pressure form, symmetrisation) live in
+/// the rate evaluator (physics/rate_evaluator.hpp) chosen at set-up; the EOS
+/// and the smoothing-length rule are variants visited once per material / per
+/// cycle.
+template <int Dim>
 class Simulation {
  public:
   explicit Simulation(const Deck& deck);
 
   /// Evaluate the rates at the current state (EOS, neighbours, pairs, h rule).
   void evaluate();
-  /// One cycle of length dt.
+  /// One cycle of length dt; throws RunError on a non-physical state.
   void advance(double dt);
   /// Advance with Courant steps, the last one clipped, until time() == t.
   void advance_to(double t) {
     while (time_ < t * (1.0 - 1e-14)) advance(std::min(time_step(), t - time_));
   }
-  /// Run to deck.end_time (or max_steps), writing output as the deck says.
-  RunResult<Dim> run(const RunOptions& options);
+  /// Run to the deck's end_time (or max_steps), writing output as the deck
+  /// says; a stop on a non-physical state comes back as result.failure.
+  [[nodiscard]] RunResult<Dim> run(const RunOptions& options);
 
   physics::Particles<Dim>& particles() { return p_; }
   const physics::Particles<Dim>& particles() const { return p_; }
   const neighbour::VerletList<Dim>& neighbours() const { return neighbours_; }
   const physics::SmoothingLengthRule& smoothing_rule() const { return smoothing_rule_; }
   const physics::Boundaries<Dim>& boundaries() const { return boundaries_; }
+  physics::RateEvaluator<Dim>& rates() { return *rates_; }
+  const CycleSettings& settings() const { return settings_; }
   std::size_t wall_reflections() const { return wall_reflections_; }
   double time() const { return time_; }
   long step() const { return step_; }
-  double time_step() const { return physics::courant_time_step(p_, deck_.courant); }
+  double time_step() const { return physics::courant_time_step(p_, settings_.courant); }
 
  private:
   double interaction_radius() const;
@@ -91,14 +125,16 @@ class Simulation {
   double remote_share() const;
   void check_state() const;
 
-  Deck deck_;
+  CycleSettings settings_;
+  RunPlan plan_;
+  std::vector<std::string> material_names_;  ///< for messages
   physics::Particles<Dim> p_;
   std::vector<physics::EquationOfState> eos_;
   std::vector<physics::SpallCutoff> spall_;
   neighbour::VerletList<Dim> neighbours_;
-  physics::PairRates<Dim, Kernel, physics::MonaghanViscosity, Form, Symmetrisation> pair_rates_;
+  std::unique_ptr<physics::RateEvaluator<Dim>> rates_;  ///< eqs. (3)-(5) and the summation density
+  double support_ = 0.0;                                ///< the kernel's support in units of h
   physics::SmoothingLengthRule smoothing_rule_;
-  physics::SummationDensity<Dim, Kernel, Symmetrisation> summation_;  ///< numerics.density = "summation"
   std::vector<double> rho_summed_;  ///< the last summation, real particles
   // reordering along the space-filling curve at each list build
   std::vector<std::size_t> order_;

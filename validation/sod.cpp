@@ -49,6 +49,7 @@ SodRun run_sod(const driver::Deck& deck, const driver::RunOptions& options, doub
   SodRun r{0, 0, {}, {}, {}, {}, {}, riemann_problem_of(deck), {}, {}, {}, {}, {}, 0, 0, 0, 0};
   const auto result = driver::with_simulation<1>(deck, [&](auto& sim) {
     const auto run = sim.run(options);
+    if (run.failure) throw *run.failure;
     const auto& p = sim.particles();
     std::vector<std::size_t> order(p.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;

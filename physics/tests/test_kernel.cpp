@@ -1,8 +1,14 @@
-// Unit tests for physics/kernel.hpp: the Monaghan–Lattanzio cubic spline.
+// Unit tests for physics/kernel.hpp: the Monaghan–Lattanzio cubic spline, the
+// Wendland kernels, and what every kernel of the registry (Kernels) must satisfy.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include "physics/kernel.hpp"
 
@@ -214,4 +220,96 @@ TEST_CASE("Wendland C2 2D and 3D: normalisation, support, derivatives", "[kernel
   check_wendland<2>(0.037);
   check_wendland<3>(1.0);
   check_wendland<3>(0.037);
+}
+
+namespace {
+
+/// A kernel with its dimension attached (the kernels themselves are RadialKernel<K, Dim>).
+template <class K, int Dim>
+struct DimKernel : K {
+  static constexpr int dim = Dim;
+};
+
+template <int Dim>
+double integral_over_space(const std::function<double(double)>& w, double support) {
+  // W is a smooth polynomial piece inside the support for the Wendland
+  // kernels and piecewise for the spline (breakpoint at r = h = support/2).
+  auto g = [&](double r) { return (Dim == 1 ? 2.0 : Dim == 2 ? 2.0 * kPi * r : 4.0 * kPi * r * r) * w(r); };
+  return simpson(g, 0.0, 0.5 * support, 4000) + simpson(g, 0.5 * support, support, 4000);
+}
+
+/// What every registered kernel must satisfy in every dimension it claims.
+template <class K>
+void check_registered_kernel(double h) {
+  constexpr int dim = K::dim;
+  INFO("dimension " << dim << ", h = " << h);
+  const double support = K::support * h;
+  CHECK(integral_over_space<dim>([&](double r) { return K::W(r, h); }, support) == Approx(1.0).epsilon(1e-8));
+  for (double q : {K::support, K::support + 1e-12, 2.5, 1e6}) {
+    CHECK(K::W(q * h, h) == 0.0);
+    CHECK(K::dW_dr(q * h, h) == 0.0);
+    CHECK(K::dW_dr_over_r(q * h, h) == 0.0);
+  }
+  CHECK(K::W(0.0, h) == Approx(K::norm(h)).epsilon(1e-14));
+  // W, dW/dr -> 0 at the edge of the support (no jump in force)
+  const double wscale = K::norm(h), dscale = K::norm(h) / h, eps = 1e-6;
+  CHECK(std::fabs(K::W((K::support - eps) * h, h)) < 1e-9 * wscale);
+  CHECK(std::fabs(K::dW_dr((K::support - eps) * h, h)) < 1e-6 * dscale);
+  // dW/dr against a centred difference; W decreasing; (1/r) dW/dr consistent
+  const double dr = 1e-5 * h;
+  for (int i = 1; i < 200; ++i) {
+    const double r = support * i / 200.0;
+    INFO("r/h = " << r / h);
+    const double fd = (K::W(r + dr, h) - K::W(r - dr, h)) / (2.0 * dr);
+    CHECK(std::fabs(fd - K::dW_dr(r, h)) <= 1e-6 * std::fabs(K::dW_dr(r, h)) + 1e-9 * dscale);
+    CHECK(K::dW_dr(r, h) < 0.0);
+    CHECK(K::dW_dr_over_r(r, h) * r == Approx(K::dW_dr(r, h)).epsilon(1e-12).margin(1e-14 * dscale));
+  }
+  CHECK(std::isfinite(K::dW_dr_over_r(0.0, h)));
+  CHECK(K::dW_dr_over_r(0.0, h) < 0.0);
+}
+
+template <int Dim, class Entry>
+void check_entry_in() {
+  if constexpr (Entry::choice.supports(Dim)) {
+    using K = typename Entry::template type<Dim>;
+    static_assert(K::support > 0.0);
+    check_registered_kernel<DimKernel<K, Dim>>(1.0);
+    check_registered_kernel<DimKernel<K, Dim>>(0.037);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every registered kernel: unit integral, compact support, smooth edge, consistent derivatives",
+          "[kernel][registry]") {
+  std::vector<std::string> names;
+  sph::physics::for_each_choice<sph::physics::Kernels>([&](auto* tag) {
+    using Entry = std::remove_pointer_t<decltype(tag)>;
+    INFO("kernel " << Entry::choice.name);
+    names.emplace_back(Entry::choice.name);
+    CHECK(Entry::choice.dims != 0u);
+    check_entry_in<1, Entry>();
+    check_entry_in<2, Entry>();
+    check_entry_in<3, Entry>();
+  });
+  REQUIRE(names.size() == sph::physics::Kernels::size);
+  std::sort(names.begin(), names.end());
+  CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());  // names are unique
+}
+
+TEST_CASE("Wendland C4 2D and 3D: the values of Dehnen & Aly's C4 with support 2h", "[kernel]") {
+  auto check = [](auto kernel, double h) {
+    using K = decltype(kernel);
+    // w(q) = (1 - q/2)^6 (1 + 3q + 35/12 q^2): w(1) = (1/64)(4 + 35/12) = 83/768
+    CHECK(K::W(h, h) == Approx(K::norm(h) * 83.0 / 768.0).epsilon(1e-14));
+    // (1/q) dw/dq at 0 = -14/3
+    CHECK(K::dW_dr_over_r(0.0, h) == Approx(-14.0 / 3.0 * K::norm(h) / (h * h)).epsilon(1e-14));
+    // w(q) at q = 0.5 by hand: 0.75^6 (1 + 1.5 + 35/48)
+    CHECK(K::W(0.5 * h, h) == Approx(K::norm(h) * std::pow(0.75, 6) * (2.5 + 35.0 / 48.0)).epsilon(1e-14));
+  };
+  check(sph::physics::WendlandC4<2>{}, 1.0);
+  check(sph::physics::WendlandC4<3>{}, 0.037);
+  CHECK(sph::physics::WendlandC4<2>::sigma == Approx(9.0 / (4.0 * kPi)).epsilon(1e-15));
+  CHECK(sph::physics::WendlandC4<3>::sigma == Approx(495.0 / (256.0 * kPi)).epsilon(1e-15));
 }

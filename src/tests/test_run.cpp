@@ -102,7 +102,7 @@ TEST_CASE("the Verlet list never misses a pair through a violent impact (brute f
   // cycle, every pair closer than the interaction radius 2 h_max (what the
   // pair loop may use) must be in the list, whichever exactness rule kept it.
   const auto deck = driver::load_deck(small_impact_deck("volume"));
-  driver::Simulation<2, physics::CubicSpline<2>, physics::VolumeForm> sim(deck);
+  driver::Simulation<2> sim(deck);
   const std::size_t builds_at_start = sim.neighbours().builds();
   const int cycles = 400;
   for (int k = 0; k < cycles; ++k) {
