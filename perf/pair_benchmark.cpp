@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "src/deck.hpp"
+#include "physics/pair_terms.hpp"
 #include "src/simulation.hpp"
 
 int main(int argc, char** argv) {
