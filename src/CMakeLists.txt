@@ -1,5 +1,5 @@
 # src/: the driver (deck, units, set-up, run loop, CLI). Ties the layers together.
-add_library(sph_driver STATIC units.cpp registry.cpp deck.cpp simulation.cpp run.cpp)
+add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp simulation.cpp run.cpp)
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
 

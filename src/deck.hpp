@@ -1,18 +1,21 @@
 #pragma once
 // The input deck: a TOML file naming the geometry (lattice blocks of particles
 // with material, velocity, energy), materials and their EOS, numerics, end
-// time and output cadence. Every key is declared once (deck_keys()), with its
-// quantity, default and description; that one table drives the parser, its
-// error messages and `sph keys`. Dimensional values are SI numbers or strings
-// with a named unit ("5.55 km/s"), converted to SI here, once.
+// time and output cadence. Every key is declared once, in the schema
+// (src/deck_schema.hpp: section, key, type, unit, default, range or allowed
+// set, the variant it applies to, description); that one table drives the
+// reader, its error messages, the resolved record and `sph keys`.
+// Dimensional values are SI numbers or strings with a named unit
+// ("5.55 km/s"), converted to SI here, once.
 #include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "physics/eos.hpp"
 #include "physics/artificial_stress.hpp"
+#include "physics/eos.hpp"
 #include "physics/spall.hpp"
 #include "physics/viscosity.hpp"
 #include "src/units.hpp"
@@ -20,16 +23,21 @@
 namespace sph::driver {
 
 /// A deck that cannot be run. The message names the file, the key and, where
-/// known, the line: "cases/sod.toml:12: numerics.courant: must be > 0 (got -1)".
+/// known, the line: "cases/sod.toml:12: numerics.courant: must be in (0, 1] (got -1)".
 struct DeckError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The members below carry no defaults: load_deck sets every one from the
+// schema's declarations (src/deck_schema.cpp), which hold the only defaults.
+// A member whose key does not apply (a lattice's rings radii, a constant-h
+// deck's target_neighbours) stays value-initialised and is not read.
+
 struct MaterialSpec {
   std::string name;
   physics::EquationOfState eos;
-  physics::SpallCutoff spall;      ///< tensile limit with failure (none by default)
-  double reference_density = 0.0;  ///< default block density [kg/m^3] (0: none)
+  physics::SpallCutoff spall;   ///< tensile limit with failure (none unless material.minimum_pressure)
+  double reference_density{};   ///< default block density [kg/m^3] (0: none); from the EOS's rho0
 };
 
 /// A block of particles. shape "lattice": count[0] x count[1] (x count[2])
@@ -39,15 +47,16 @@ struct MaterialSpec {
 /// to outer_radius, each with round(2 pi r / arc_spacing) equally spaced
 /// particles; mass = density * ring area / particles on the ring.
 struct BlockSpec {
-  std::string shape = "lattice";
-  std::size_t material = 0;
+  std::string shape;
+  std::size_t material{};
   std::vector<double> lower, velocity, centre, reference_point;
   std::vector<long> count;
   std::vector<double> cell;  ///< lattice: spacing along each axis (all = spacing unless `size` is given)
-  double spacing = 0.0, smoothing_length = 0.0, density = 0.0, specific_internal_energy = 0.0;
-  double rotation = 0.0;  ///< [rad], lattice only
-  double inner_radius = 0.0, outer_radius = 0.0, ring_spacing = 0.0, arc_spacing = 0.0;
-  bool hydrostatic = false;  ///< density stratified for rest under gravity (isothermal EOS)
+  double spacing{};          ///< lattice: spacing or the geometric mean of the cells; rings: sqrt(ring_spacing arc_spacing)
+  double smoothing_length{}, density{}, specific_internal_energy{};
+  double rotation{};  ///< [rad], lattice only
+  double inner_radius{}, outer_radius{}, ring_spacing{}, arc_spacing{};
+  bool hydrostatic{};  ///< density stratified for rest under gravity (isothermal EOS)
 };
 
 /// A boundary: "wall" (a straight line/plane through `point`, unit `normal`
@@ -56,8 +65,8 @@ struct BlockSpec {
 struct BoundarySpec {
   std::string type;
   std::vector<double> point, normal, centre;
-  double radius = 0.0, lower = 0.0, upper = 0.0;
-  int axis = 0;
+  double radius{}, lower{}, upper{};
+  int axis{};
 };
 
 /// An initial velocity perturbation added to the blocks' velocities. kind
@@ -65,53 +74,65 @@ struct BoundarySpec {
 ///   u = U0 sin(k x) (2 H(y - y0) - 1) exp(-k |y - y0|), v = V0 cos(k x) exp(-k |y - y0|).
 struct PerturbationSpec {
   std::string kind;  ///< "" for none
-  double u0 = 0.0, v0 = 0.0, wavelength = 1.0, interface = 0.0;
+  double u0{}, v0{}, wavelength{}, interface{};
+};
+
+/// A deck value, in SI: the value types a declared key can have.
+using DeckValue = std::variant<bool, long, double, std::string, std::vector<long>, std::vector<double>>;
+
+/// One key of a loaded deck after defaults and overrides (the resolved record).
+struct ResolvedKey {
+  std::string section;    ///< "numerics", "block"
+  bool array = false;     ///< the section is an array of tables ([[block]])
+  std::size_t index = 0;  ///< the entry of an array section
+  std::string key;        ///< "density"
+  DeckValue value;        ///< SI
+  Quantity quantity = Quantity::dimensionless;
+  std::string origin;     ///< "default", "deck line N", "--set" or "derived: <rule>"
+
+  /// "numerics.courant", "block.1.density" (as messages and --set name it).
+  std::string path() const;
 };
 
 struct Deck {
   std::filesystem::path file;
   std::string title;
-  int dimension = 2;
-  std::string kernel = "cubic_spline";
-  std::string smoothing_length_rule = "constant";
-  double max_smoothing_length_factor = 0.0;  ///< "density" rule: h_i <= factor h_i(0) (0: no limit)
-  std::string density = "continuity";  ///< "continuity" (eq. 3) or "summation" (physics/density.hpp)
-  std::string kernel_symmetrisation = "mean_h";  ///< "mean_h" or "mean_kernel"
-  double target_neighbours = 0.0;   ///< Steinmetz–Müller N_s (0: from the initial state)
-  std::string formulation = "paper";  ///< pressure terms: "paper", "volume" or "interface" (physics/equations.hpp)
-  double courant = 0.3;
-  double end_time = 0.0;
-  long max_steps = 0;
-  double neighbour_skin = 0.2;  ///< Verlet skin as a fraction of the cutoff 2 h_max
+  int dimension{};
+  std::string kernel;
+  std::string smoothing_length_rule;
+  double max_smoothing_length_factor{};  ///< "density" rule: h_i <= factor h_i(0) (0: no limit)
+  std::string density;                   ///< "continuity" (eq. 3) or "summation" (physics/density.hpp)
+  std::string kernel_symmetrisation;     ///< "mean_h" or "mean_kernel"
+  double target_neighbours{};            ///< Steinmetz–Müller N_s (0: from the initial state)
+  std::string formulation;               ///< pressure terms: "paper", "volume" or "interface" (physics/pair_terms.hpp)
+  double courant{};
+  double end_time{};
+  long max_steps{};
+  double neighbour_skin{};  ///< Verlet skin as a fraction of the cutoff 2 h_max
   physics::MonaghanViscosity viscosity;
   physics::PressureTerms pressure_terms;  ///< background pressure, artificial stress (physics/artificial_stress.hpp)
-  bool output_enabled = true;
+  bool output_enabled{};
   std::filesystem::path output_directory;
-  double output_interval = 0.0;
+  double output_interval{};
   std::vector<double> output_times;  ///< extra snapshot times
   std::vector<MaterialSpec> materials;
   std::vector<BlockSpec> blocks;
   std::vector<BoundarySpec> boundaries;
   std::vector<double> gravity;  ///< body force per unit mass, one value per dimension
   PerturbationSpec perturbation;
+  /// Every key after defaults and overrides, in the schema's order, with its
+  /// value, unit and origin.
+  std::vector<ResolvedKey> resolved;
 };
 
-enum class KeyKind { number, integer, string, boolean, numbers, integers };
+struct KeySpec;  // src/deck_schema.hpp
 
-/// One declared deck key. `section` is "case", "numerics", ..., or
-/// "material"/"block" for the entries of the [[material]] / [[block]] arrays.
-struct KeySpec {
-  const char* section;
-  const char* key;
-  KeyKind kind;
-  Quantity quantity;
-  const char* default_text;  ///< TOML text of the default; "" = required or derived
-  const char* description;
-};
-
+/// Every declared key, in the order `sph keys` lists them (src/deck_schema.hpp).
 const std::vector<KeySpec>& deck_keys();
 
-/// A listing of every key (section, key, unit, default, description).
+/// A listing of every key: unit, default (or derived rule), range or allowed
+/// set, the variant it applies to, description; for choice keys the registry's
+/// entries with their descriptions and dimensions.
 std::string describe_deck_keys();
 
 /// Parse, apply `overrides` ("section.key=value", "block.1.density=2.0") and

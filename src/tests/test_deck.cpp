@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "src/deck.hpp"
+#include "src/deck_schema.hpp"
+#include "src/registry.hpp"
 #include "src/units.hpp"
 
 namespace fs = std::filesystem;
@@ -613,8 +615,10 @@ TEST_CASE("deck: describe_deck_keys lists every declared key with its SI unit", 
   const auto& keys = sph::driver::deck_keys();
   REQUIRE(!keys.empty());
 
-  // Parse the listing: "[section]" / "[[section]]" headers, then "  key [unit] = default".
-  std::map<std::string, std::map<std::string, std::string>> listed;  // section -> key -> rest of line
+  // Parse the listing: "[section]" / "[[section]]" headers, then
+  // "  key [unit] default; allowed; only with variant" (a key declared for
+  // two variants is listed twice).
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> listed;  // section -> key -> rests of lines
   std::istringstream in(text);
   std::string line, section;
   while (std::getline(in, line)) {
@@ -625,31 +629,42 @@ TEST_CASE("deck: describe_deck_keys lists every declared key with its SI unit", 
     } else if (line.size() > 2 && line.rfind("  ", 0) == 0 && line[2] != ' ') {
       const std::string entry = line.substr(2);
       const auto space = entry.find(' ');
-      listed[section][entry.substr(0, space)] = space == std::string::npos ? "" : entry.substr(space);
+      listed[section][entry.substr(0, space)].push_back(space == std::string::npos ? "" : entry.substr(space));
     }
   }
 
   std::size_t declared = 0;
   for (const auto& k : keys) {
     ++declared;
-    INFO("key " << k.section << "." << k.key);
-    REQUIRE(listed[k.section].count(k.key) == 1);
-    const std::string& rest = listed[k.section][k.key];
+    INFO("key " << k.section << "." << k.key << " " << k.variant_text());
+    const auto& lines = listed[k.section][k.key];
+    REQUIRE(!lines.empty());
+    // The line of this declaration: the one naming its variant (or none).
+    const std::string variant = k.variant_text();
+    std::string rest;
+    for (const std::string& l : lines)
+      if (variant.empty() ? l.find("only with") == std::string::npos : l.find("only with " + variant) != std::string::npos)
+        rest = l;
+    REQUIRE(!rest.empty());
     if (k.quantity != Quantity::dimensionless)
       CHECK_THAT(rest, Catch::StartsWith(std::string(" [") + sph::driver::si_unit(k.quantity) + "]"));
     else
       CHECK_THAT(rest, !Catch::StartsWith(" ["));
-    if (*k.default_text) CHECK_THAT(rest, Catch::Contains(std::string("= ") + k.default_text));
+    CHECK_THAT(rest, Catch::Contains(k.default_text()));
+    CHECK_THAT(rest, Catch::Contains(k.allowed_text()));
     CHECK_THAT(text, Catch::Contains(k.description));
   }
   std::size_t total = 0;
-  for (const auto& [s, entries] : listed) total += entries.size();
+  for (const auto& [s, entries] : listed)
+    for (const auto& [key, lines] : entries) total += lines.size();
   CHECK(total == declared);  // nothing listed that is not declared
 
-  CHECK(listed["block"]["spacing"] == " [m]");
-  CHECK_THAT(listed["numerics"]["end_time"], Catch::StartsWith(" [s]"));
+  REQUIRE(listed["block"]["spacing"].size() == 1);
+  CHECK_THAT(listed["block"]["spacing"][0], Catch::StartsWith(" [m]"));
+  CHECK_THAT(listed["numerics"]["end_time"][0], Catch::StartsWith(" [s] required"));
   CHECK_THAT(text, Catch::Contains("[[block]]"));
   CHECK_THAT(text, Catch::Contains("[[material]]"));
+  CHECK_THAT(text, Catch::Contains("[[boundary]]"));
   CHECK_THAT(text, Catch::Contains("[numerics]"));
 }
 
@@ -681,13 +696,162 @@ TEST_CASE("deck: a material's spall cut-off (minimum_pressure)", "[deck]") {
                     Catch::Contains("material.0.minimum_pressure") && Catch::Contains("< 0"));
 }
 
-TEST_CASE("deck: the Wendland C2 kernel is a 2D/3D choice with mean_h", "[deck]") {
+TEST_CASE("deck: the Wendland C2 kernel is a 2D/3D choice, with either symmetrisation", "[deck]") {
   TempDir tmp;
   const fs::path file = tmp.write("valid.toml", kValid1D);  // a 1D deck
   CHECK_THROWS_WITH(load_deck(file, {"numerics.kernel=wendland_c2"}), Catch::Contains("numerics.kernel"));
   const Deck d = load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml", {"numerics.kernel=wendland_c2"});
   CHECK(d.kernel == "wendland_c2");
-  CHECK_THROWS_WITH(load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml",
-                              {"numerics.kernel=wendland_c2", "numerics.kernel_symmetrisation=mean_kernel"}),
-                    Catch::Contains("numerics.kernel_symmetrisation"));
+  // The engine instantiates every kernel x symmetrisation: mean_kernel is no longer refused.
+  const Deck mk = load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml",
+                            {"numerics.kernel=wendland_c2", "numerics.kernel_symmetrisation=mean_kernel"});
+  CHECK(mk.kernel == "wendland_c2");
+  CHECK(mk.kernel_symmetrisation == "mean_kernel");
+}
+
+// ---------------------------------------------------------------------------
+// The schema: variants, the registry's allowed values, defaults
+
+TEST_CASE("deck: a key of another variant is refused, naming the variant it belongs to", "[deck]") {
+  TempDir tmp;
+  const std::string text = kCase1D + kNumerics + R"(
+[[material]]
+name = "gas"
+eos = "ideal_gas"
+k1 = "100 kbar"
+)" + kBlock1D;
+  const fs::path file = tmp.write("k1_gas.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::StartsWith(at_line(file, line_of(text, "k1 ="))));
+  CHECK_THAT(msg, Catch::Contains("material.0.k1"));
+  CHECK_THAT(msg, Catch::Contains("eos = \"ideal_gas\""));      // the variant of this table
+  CHECK_THAT(msg, Catch::Contains("eos = \"mie_gruneisen\""));  // the variant k1 belongs to
+  CHECK_THAT(msg, Catch::Contains("gamma"));                     // the keys this table may have
+
+  SECTION("a boundary's keys follow its type") {
+    const std::string wall = kValid1D + "\n[[boundary]]\ntype = \"wall\"\npoint = [0.0]\nnormal = [1.0]\nradius = 1.0\n";
+    const fs::path f = tmp.write("wall_radius.toml", wall);
+    const std::string m = load_error(f);
+    CHECK_THAT(m, Catch::StartsWith(at_line(f, line_of(wall, "radius ="))));
+    CHECK_THAT(m, Catch::Contains("boundary.0.radius"));
+    CHECK_THAT(m, Catch::Contains("type = \"circle_wall\""));
+  }
+  SECTION("an override of a key of another variant names --set") {
+    const std::string m = load_error(tmp.write("valid.toml", kValid1D), {"numerics.target_neighbours=40"});
+    CHECK_THAT(m, Catch::Contains("--set numerics.target_neighbours"));
+    CHECK_THAT(m, Catch::Contains("smoothing_length_rule = \"steinmetz_muller\""));
+    CHECK(load_deck(tmp.write("valid.toml", kValid1D),
+                    {"numerics.smoothing_length_rule=steinmetz_muller", "numerics.target_neighbours=40"})
+              .target_neighbours == 40.0);
+  }
+}
+
+TEST_CASE("deck: choice keys take their allowed values from the registry, by dimension", "[deck]") {
+  using namespace sph::driver;
+  TempDir tmp;
+  const fs::path file = tmp.write("valid.toml", kValid1D);  // 1D
+  SECTION("an unknown name lists the family's names for the deck's dimension") {
+    const std::string msg = load_error(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml", {"numerics.kernel=gaussian"});
+    CHECK_THAT(msg, Catch::Contains("--set numerics.kernel"));
+    CHECK_THAT(msg, Catch::Contains("must be " + kernels().allowed(2)));
+    CHECK_THAT(msg, Catch::Contains("'gaussian'"));
+    CHECK_THAT(load_error(file, {"numerics.smoothing_length_rule=adaptive"}),
+               Catch::Contains(smoothing_length_rules().allowed(1)));
+    CHECK_THAT(load_error(file, {"numerics.kernel_symmetrisation=mean"}), Catch::Contains(symmetrisations().allowed(1)));
+    CHECK_THAT(load_error(file, {"material.0.eos=stiffened_gas"}), Catch::Contains(equations_of_state().allowed(1)));
+  }
+  SECTION("a 2D/3D name in a 1D deck is refused, saying which dimensions have it") {
+    const std::string msg = load_error(file, {"numerics.kernel=wendland_c2"});
+    CHECK_THAT(msg, Catch::Contains("numerics.kernel: must be cubic_spline (wendland_c2, wendland_c4 are 2D/3D)"));
+    const std::string circle =
+        kValid1D + "\n[[boundary]]\ntype = \"circle_wall\"\ncentre = [0.0]\nradius = 1.0\n";
+    const fs::path f = tmp.write("circle.toml", circle);
+    const std::string m = load_error(f);
+    CHECK_THAT(m, Catch::StartsWith(at_line(f, line_of(circle, "circle_wall"))));
+    CHECK_THAT(m, Catch::Contains("boundary.0.type: must be wall or periodic (circle_wall is 2D)"));
+    CHECK_THAT(load_error(file, {"block.0.shape=rings"}), Catch::Contains("must be lattice (rings is 2D)"));
+  }
+  SECTION("every choice key is its family's key, and every variant names an entry of its selector") {
+    for (const KeySpec& k : deck_keys()) {
+      INFO(k.section << "." << k.key);
+      if (k.family) CHECK(std::string(k.family->key) == std::string(k.section) + "." + k.key);
+      if (!k.variant_key) continue;
+      const KeySpec* selector = nullptr;
+      for (const KeySpec& s : deck_keys())
+        if (std::string(s.section) == k.section && std::string(s.key) == k.variant_key) selector = &s;
+      REQUIRE(selector);
+      REQUIRE(selector->family);
+      CHECK(selector->family->find(k.variant_value));
+    }
+    for (const ChoiceFamily* f : families()) {  // and every family is a deck key
+      INFO(f->key);
+      CHECK(std::any_of(deck_keys().begin(), deck_keys().end(), [&](const KeySpec& k) { return k.family == f; }));
+    }
+  }
+}
+
+TEST_CASE("deck: Wendland C4 is a 2D/3D kernel; either Wendland kernel takes mean_kernel", "[deck]") {
+  TempDir tmp;
+  const std::string rt = SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml";  // 2D
+  CHECK(load_deck(rt, {"numerics.kernel=wendland_c4"}).kernel == "wendland_c4");
+  const Deck c2 = load_deck(rt, {"numerics.kernel=wendland_c2", "numerics.kernel_symmetrisation=mean_kernel"});
+  CHECK(c2.kernel_symmetrisation == "mean_kernel");
+  const Deck c4 = load_deck(rt, {"numerics.kernel=wendland_c4", "numerics.kernel_symmetrisation=mean_kernel"});
+  CHECK(c4.kernel == "wendland_c4");
+  CHECK(c4.kernel_symmetrisation == "mean_kernel");
+  const std::string msg = load_error(tmp.write("valid.toml", kValid1D), {"numerics.kernel=wendland_c4"});
+  CHECK_THAT(msg, Catch::Contains("--set numerics.kernel"));
+  CHECK_THAT(msg, Catch::Contains("must be cubic_spline"));
+  CHECK_THAT(msg, Catch::Contains("wendland_c4 are 2D/3D"));
+}
+
+TEST_CASE("deck: defaults come from the schema, once", "[deck]") {
+  using namespace sph::driver;
+  TempDir tmp;
+  const Deck d = load_deck(tmp.write("valid.toml", kValid1D));
+  auto spec = [](const char* section, const char* key) -> const KeySpec& {
+    for (const KeySpec& k : deck_keys())
+      if (std::string(k.section) == section && std::string(k.key) == key) return k;
+    throw std::logic_error("not declared");
+  };
+  auto resolved = [&](const std::string& path) -> const ResolvedKey& {
+    for (const ResolvedKey& r : d.resolved)
+      if (r.path() == path) return r;
+    throw std::logic_error(path + " not in the record");
+  };
+  // max_steps: the declared default is the loaded value (they once disagreed: 0 vs 1e9).
+  CHECK(spec("numerics", "max_steps").default_text() == "= 1000000000");
+  CHECK(d.max_steps == 1000000000L);
+  CHECK(resolved("numerics.max_steps").origin == "default");
+  CHECK(std::get<long>(resolved("numerics.max_steps").value) == d.max_steps);
+  CHECK(d.courant == 0.3);
+  CHECK(d.neighbour_skin == 0.2);
+  CHECK(d.viscosity.alpha == 1.0);
+  CHECK(d.viscosity.beta == 0.5);
+  CHECK(d.viscosity.epsilon == 0.01);
+  CHECK(d.pressure_terms.artificial_stress.exponent == 4);
+  CHECK(d.output_enabled);
+  // Choice defaults: the family's first entry.
+  CHECK(d.kernel == std::string(kernels().entries.front().name));
+  CHECK(d.formulation == std::string(pressure_forms().entries.front().name));
+  CHECK(d.density == std::string(density_modes().entries.front().name));
+  CHECK(d.smoothing_length_rule == std::string(smoothing_length_rules().entries.front().name));
+  CHECK(d.blocks[0].shape == std::string(block_shapes().entries.front().name));
+  // Derived defaults say their rule.
+  CHECK(resolved("output.interval").origin == "derived: end_time / 20");
+  CHECK(resolved("output.directory").origin == "derived: out/<deck file name>");
+  CHECK(resolved("numerics.kernel_symmetrisation").origin ==
+        "derived: mean_kernel with smoothing_length_rule = steinmetz_muller, else mean_h");
+  CHECK(d.kernel_symmetrisation == "mean_h");
+  CHECK(load_deck(tmp.write("valid.toml", kValid1D), {"numerics.smoothing_length_rule=steinmetz_muller"})
+            .kernel_symmetrisation == "mean_kernel");
+  CHECK(resolved("block.0.smoothing_length").origin.rfind("derived: 2 * mean spacing", 0) == 0);
+  CHECK(d.blocks[0].smoothing_length == 2 * 0.1);
+  // Given keys say where.
+  CHECK(resolved("numerics.courant").origin == "deck line " + std::to_string(line_of(kValid1D, "courant =")));
+  CHECK(resolved("numerics.courant").quantity == Quantity::dimensionless);
+  CHECK(resolved("numerics.end_time").quantity == Quantity::time);
+  // A key that does not apply is not in the record.
+  CHECK(std::none_of(d.resolved.begin(), d.resolved.end(),
+                     [](const ResolvedKey& r) { return r.key == "target_neighbours" || r.key == "k1"; }));
 }

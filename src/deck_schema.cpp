@@ -1,0 +1,598 @@
+#include "src/deck_schema.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+#include "physics/eos.hpp"
+#include "physics/pair_terms.hpp"
+#include "physics/smoothing_length.hpp"
+
+namespace sph::driver {
+
+namespace {
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+using T = KeyType;
+using Q = Quantity;
+
+/// A Mie-Gruneisen constant from the Table 1 metal named by `library`.
+DeriveRule from_library(double physics::MieGruneisen::*member) {
+  return [member](const Entry& e, const Deck&) -> Derived {
+    physics::MieGruneisen mg;
+    if (!e.has("library") || !physics::table1_material(e.text("library"), mg))
+      return {std::nullopt, "no library to take it from"};
+    return {DeckValue(mg.*member), ""};
+  };
+}
+
+/// Every key, in the order the reader reads a table and `sph keys` lists them.
+std::vector<KeySpec> declare_keys() {
+  const char* mg = "mie_gruneisen";
+  return {
+      key("case", "title", T::string).by_default("''").doc("free-text title of the case"),
+      key("case", "dimension", T::integer)
+          .by_default("2")
+          .range(within(1, 3, false, false))
+          .doc("spatial dimension: 1, 2 (planar, per unit depth) or 3"),
+
+      choice("numerics", "kernel", kernels()).doc("the smoothing kernel W (physics/kernel.hpp)"),
+      choice("numerics", "smoothing_length_rule", smoothing_length_rules())
+          .doc("how h evolves (physics/smoothing_length.hpp)"),
+      key("numerics", "max_smoothing_length_factor", T::number)
+          .by_default("0")
+          .range(zero_or_at_least(1))
+          .when("smoothing_length_rule", "density")
+          .doc("h_i grows at most to this factor times its initial value (0: no limit); bounds the "
+               "neighbour-list cutoff 2 h_max"),
+      choice("numerics", "density", density_modes()).doc("how rho is found (physics/density.hpp)"),
+      choice("numerics", "kernel_symmetrisation", symmetrisations())
+          .derived("mean_kernel with smoothing_length_rule = steinmetz_muller, else mean_h",
+                   [](const Entry& e, const Deck&) -> Derived {
+                     const bool sm = e.text("smoothing_length_rule") ==
+                                     physics::SteinmetzMullerSmoothingLength::choice.name;
+                     return {DeckValue(std::string(sm ? physics::MeanKernel::choice.name
+                                                      : physics::MeanSmoothingLength::choice.name)),
+                             ""};
+                   })
+          .doc("the pair kernel for unequal h (physics/pair_terms.hpp)"),
+      key("numerics", "target_neighbours", T::number)
+          .by_default("0")
+          .range(at_least(0))
+          .when("smoothing_length_rule", "steinmetz_muller")
+          .doc("target neighbour count N_s (0: the median count of the initial state)"),
+      key("numerics", "background_pressure", T::number, Q::pressure)
+          .by_default("0")
+          .doc("uniform pressure subtracted from P in the pair terms of eqs. (4)-(5) (no force or net work in "
+               "a closed domain; keeps lattices stable where P >> rho c^2)"),
+      choice("numerics", "formulation", pressure_forms())
+          .doc("the pressure terms of eqs. (4)-(5) (physics/pair_terms.hpp); interface gives hydrostatic rest "
+               "across density jumps, but its energy term is not the p dV of eq. 3 across a jump: prefer "
+               "volume for shocked solids"),
+      key("numerics", "courant", T::number)
+          .by_default("0.3")
+          .range(within(0, 1, true, false))
+          .doc("C in the time step dt = C h/(c + v_max)"),
+      key("numerics", "end_time", T::number, Q::time)
+          .required()
+          .range(above(0))
+          .doc("simulated time at which the run ends"),
+      key("numerics", "max_steps", T::integer).by_default("1000000000").range(at_least(1)).doc("stop after this many cycles"),
+      key("numerics", "neighbour_skin", T::number)
+          .by_default("0.2")
+          .range(within(0, 2, false, false))
+          .doc("Verlet-list skin, as a fraction of the interaction radius 2 h_max"),
+
+      key("viscosity", "alpha", T::number).by_default("1.0").range(at_least(0)).doc("alpha of the Monaghan viscosity, eq. (6)"),
+      key("viscosity", "beta", T::number).by_default("0.5").range(at_least(0)).doc("beta of the Monaghan viscosity, eq. (6)"),
+      key("viscosity", "epsilon", T::number)
+          .by_default("0.01")
+          .range(above(0, "(it keeps mu_ij finite for close pairs)"))
+          .doc("epsilon of eq. (7)"),
+
+      key("artificial_stress", "epsilon", T::number)
+          .by_default("0")
+          .range(at_least(0))
+          .doc("Monaghan (2000) artificial stress against the tensile instability: R_i = epsilon |P_i|/rho_i^2 "
+               "for P_i < 0 (0 = off, the paper's method; 0.2 for fluids, 0.3 for solids)"),
+      key("artificial_stress", "exponent", T::integer)
+          .by_default("4")
+          .range(within(1, 8, false, false))
+          .doc("n of the pair repulsion (R_i + R_j) f^n, f = W(r)/W(dp)"),
+      key("artificial_stress", "spacing_over_h", T::number)
+          .by_default("0.5")
+          .range(within(0, 2, true, true))
+          .doc("dp/h, the mean particle spacing in smoothing lengths used in f = W(r)/W(dp)"),
+
+      key("output", "enabled", T::boolean).by_default("true").doc("write .vtu snapshots and the .pvd series"),
+      key("output", "directory", T::string)
+          .derived("out/<deck file name>",
+                   [](const Entry&, const Deck& d) -> Derived {
+                     return {DeckValue((std::filesystem::path("out") / d.file.stem()).string()), ""};
+                   })
+          .doc("output folder"),
+      key("output", "interval", T::number, Q::time)
+          .derived("end_time / 20", [](const Entry&, const Deck& d) -> Derived { return {DeckValue(d.end_time / 20.0), ""}; })
+          .range(above(0))
+          .doc("simulated time between snapshots"),
+      key("output", "times", T::list, Q::time)
+          .by_default("[]")
+          .range(above(0))
+          .doc("extra snapshot times (e.g. the paper's figure times)"),
+
+      key("body_force", "gravity", T::vector, Q::acceleration)
+          .by_default("0")
+          .doc("constant body force per unit mass, one value per dimension"),
+
+      choice("perturbation", "kind", perturbations())
+          .optional("no perturbation")
+          .doc("initial velocity perturbation added to the blocks' velocities"),
+      key("perturbation", "u0", T::number, Q::velocity).required().when("kind", "rayleigh_taylor").doc("U0"),
+      key("perturbation", "v0", T::number, Q::velocity)
+          .required()
+          .when("kind", "rayleigh_taylor")
+          .doc("V0 (U0 = V0 makes the field divergence-free)"),
+      key("perturbation", "wavelength", T::number, Q::length)
+          .required()
+          .range(above(0))
+          .when("kind", "rayleigh_taylor")
+          .doc("lambda, k = 2 pi / lambda"),
+      key("perturbation", "interface", T::number, Q::length)
+          .by_default("0")
+          .when("kind", "rayleigh_taylor")
+          .doc("height y0 of the contact"),
+
+      choice("boundary", "type", boundary_types()).required().doc("the kind of boundary (physics/boundaries.hpp)"),
+      key("boundary", "point", T::vector, Q::length).required().when("type", "wall").doc("a point of the wall"),
+      key("boundary", "normal", T::vector)
+          .required()
+          .when("type", "wall")
+          .doc("normal pointing into the fluid (normalised on input)"),
+      key("boundary", "centre", T::vector, Q::length).required().when("type", "circle_wall").doc("centre of the circle"),
+      key("boundary", "radius", T::number, Q::length)
+          .required()
+          .range(above(0))
+          .when("type", "circle_wall")
+          .doc("radius of the circle"),
+      key("boundary", "axis", T::integer).required().range(an_axis()).when("type", "periodic").doc("axis (0 = x, 1 = y, 2 = z)"),
+      key("boundary", "lower", T::number, Q::length).required().when("type", "periodic").doc("lower end of the period"),
+      key("boundary", "upper", T::number, Q::length).required().when("type", "periodic").doc("upper end of the period"),
+
+      key("material", "name", T::string).required().doc("name the blocks refer to"),
+      choice("material", "eos", equations_of_state()).required().doc("equation of state (physics/eos.hpp)"),
+      key("material", "minimum_pressure", T::number, Q::pressure)
+          .optional("no spall cut-off, the paper's hydro-only method")
+          .range(below(0, "(a tension)"))
+          .doc("spall cut-off P_min < 0 (minus the spall strength): a particle whose pressure falls below it "
+               "fails and carries no tension from then on (physics/spall.hpp)"),
+      key("material", "gamma", T::number)
+          .by_default("1.4")
+          .range(above(1, "(gamma = 1 gives zero pressure)"))
+          .when("eos", "ideal_gas")
+          .doc("adiabatic index in P = (gamma - 1) rho e"),
+      key("material", "sound_speed", T::number, Q::velocity)
+          .required()
+          .range(above(0))
+          .when("eos", "isothermal")
+          .doc("c in P = P0 + c^2 (rho - rho0)"),
+      key("material", "reference_density", T::number, Q::density)
+          .by_default("0")
+          .range(at_least(0))
+          .when("eos", "isothermal")
+          .doc("rho0 in P = P0 + c^2 (rho - rho0); the blocks' default density (0: none)"),
+      key("material", "reference_pressure", T::number, Q::pressure)
+          .by_default("0")
+          .when("eos", "isothermal")
+          .doc("P0 in P = P0 + c^2 (rho - rho0)"),
+      choice("material", "library", table1_materials())
+          .optional("k1, k2, k3, gruneisen and reference_density given")
+          .when("eos", mg)
+          .doc("the paper's Table 1 metal giving k1, k2, k3, gruneisen and reference_density"),
+      key("material", "k1", T::number, Q::pressure)
+          .derived("from library", from_library(&physics::MieGruneisen::k1))
+          .range(above(0))
+          .when("eos", mg)
+          .doc("k1 of eq. (9)"),
+      key("material", "k2", T::number, Q::pressure)
+          .derived("from library", from_library(&physics::MieGruneisen::k2))
+          .when("eos", mg)
+          .doc("k2 of eq. (9)"),
+      key("material", "k3", T::number, Q::pressure)
+          .derived("from library", from_library(&physics::MieGruneisen::k3))
+          .when("eos", mg)
+          .doc("k3 of eq. (9)"),
+      key("material", "gruneisen", T::number)
+          .derived("from library", from_library(&physics::MieGruneisen::gamma0))
+          .range(at_least(0))
+          .when("eos", mg)
+          .doc("Gamma of eq. (9)"),
+      key("material", "reference_density", T::number, Q::density)
+          .derived("from library", from_library(&physics::MieGruneisen::rho0))
+          .range(above(0))
+          .when("eos", mg)
+          .doc("rho0 of eq. (9); the blocks' default density"),
+      choice("material", "form", mie_gruneisen_forms()).when("eos", mg).doc("the reading of eq. (9)"),
+
+      [] {
+        KeySpec k = key("block", "material", T::choice).required().doc("name of the block's material");
+        k.names = [](const Deck& d) {
+          std::vector<std::string> out;
+          for (const MaterialSpec& m : d.materials) out.push_back(m.name);
+          return out;
+        };
+        k.names_text = "a [[material]] name";
+        return k;
+      }(),
+      choice("block", "shape", block_shapes()).doc("how the block's particles are laid (src/setup.hpp)"),
+      key("block", "lower", T::vector, Q::length).required().when("shape", "lattice").doc("lower corner of the lattice"),
+      key("block", "count", T::integers).required().range(at_least(1)).when("shape", "lattice").doc("particles along each axis"),
+      key("block", "spacing", T::number, Q::length)
+          .optional("give size instead")
+          .range(above(0))
+          .when("shape", "lattice")
+          .doc("lattice spacing (this or size); mass = density * spacing^dimension"),
+      key("block", "size", T::vector, Q::length)
+          .optional("give spacing instead")
+          .range(above(0))
+          .when("shape", "lattice")
+          .doc("extent along each axis instead of spacing: count[a] cells across size[a], spacing "
+               "size[a]/count[a] per axis (mean spacing = geometric mean)"),
+      key("block", "rotation", T::number, Q::angle)
+          .by_default("0")
+          .when("shape", "lattice")
+          .doc("rotation of the lattice about `lower` (2D only), e.g. \"72 deg\""),
+      key("block", "centre", T::vector, Q::length).required().when("shape", "rings").doc("centre of the rings"),
+      key("block", "inner_radius", T::number, Q::length)
+          .by_default("0")
+          .range(at_least(0))
+          .when("shape", "rings")
+          .doc("inner radius of the first ring's cell"),
+      key("block", "outer_radius", T::number, Q::length)
+          .required()
+          .when("shape", "rings")
+          .doc("outer radius of the last ring's cell"),
+      key("block", "ring_spacing", T::number, Q::length)
+          .required()
+          .range(above(0))
+          .when("shape", "rings")
+          .doc("radial distance between rings"),
+      key("block", "arc_spacing", T::number, Q::length)
+          .required()
+          .range(above(0))
+          .when("shape", "rings")
+          .doc("distance between particles along a ring"),
+      key("block", "smoothing_length", T::number, Q::length)
+          .derived("2 * mean spacing (spacing; with size the geometric mean of size/count; rings: "
+                   "sqrt(ring_spacing arc_spacing))",
+                   [](const Entry& e, const Deck&) -> Derived { return {DeckValue(2.0 * block_mean_spacing(e)), ""}; })
+          .range(above(0))
+          .doc("initial smoothing length h"),
+      key("block", "density", T::number, Q::density)
+          .derived("the material's reference density",
+                   [](const Entry& e, const Deck& d) -> Derived {
+                     const std::string& name = e.text("material");
+                     for (const MaterialSpec& m : d.materials)
+                       if (m.name == name && m.reference_density > 0.0) return {DeckValue(m.reference_density), ""};
+                     return {std::nullopt, "material '" + name + "' has no reference density"};
+                   })
+          .range(above(0))
+          .doc("initial density"),
+      key("block", "specific_internal_energy", T::number, Q::specific_energy)
+          .by_default("0")
+          .doc("initial specific internal energy e"),
+      key("block", "velocity", T::vector, Q::velocity).by_default("0").doc("initial velocity, one value per dimension"),
+      key("block", "hydrostatic", T::boolean)
+          .by_default("false")
+          .when("shape", "lattice")
+          .doc("stratify the density for rest under [body_force] gravity (isothermal EOS: rho = density "
+               "exp(g.(x - reference_point)/c^2))"),
+      key("block", "reference_point", T::vector, Q::length)
+          .by_default("0")
+          .when("shape", "lattice")
+          .doc("hydrostatic: where the density is `density`"),
+  };
+}
+
+std::vector<TableRule> declare_rules() {
+  using Got = std::optional<std::string>;
+  return {
+      {"boundary", "type", "wall", "normal", "a non-zero vector",
+       [](const Entry& e, const Deck&) -> Got {
+         double len = 0.0;
+         for (double c : e.numbers("normal")) len += c * c;
+         if (len > 0.0) return std::nullopt;
+         return show(std::sqrt(len));
+       }},
+      {"boundary", "type", "periodic", "upper", "> lower",
+       [](const Entry& e, const Deck&) -> Got {
+         if (e.number("upper") > e.number("lower")) return std::nullopt;
+         return show(e.number("upper"));
+       }},
+      {"material", nullptr, nullptr, "name", "unique",
+       [](const Entry& e, const Deck& d) -> Got {
+         for (const MaterialSpec& m : d.materials)
+           if (m.name == e.text("name")) return "'" + m.name + "' twice";
+         return std::nullopt;
+       }},
+      {"block", "shape", "lattice", "size", "one of spacing or size",
+       [](const Entry& e, const Deck&) -> Got {
+         if (e.has("size") && e.has("spacing")) return std::string("both");
+         return std::nullopt;
+       }},
+      {"block", "shape", "lattice", "spacing", "one of spacing or size",
+       [](const Entry& e, const Deck&) -> Got {
+         if (!e.has("size") && !e.has("spacing")) return std::string("neither");
+         return std::nullopt;
+       }},
+      {"block", "shape", "lattice", "rotation", "0 outside 2D",
+       [](const Entry& e, const Deck&) -> Got {
+         if (e.number("rotation") == 0.0 || e.dimension == 2) return std::nullopt;
+         return show(e.number("rotation"));
+       }},
+      {"block", "shape", "lattice", "hydrostatic", "used with an isothermal material",
+       [](const Entry& e, const Deck& d) -> Got {
+         if (!e.flag("hydrostatic")) return std::nullopt;
+         for (const MaterialSpec& m : d.materials)
+           if (m.name == e.text("material") && std::holds_alternative<physics::IsothermalGas>(m.eos)) return std::nullopt;
+         return "material '" + e.text("material") + "'";
+       }},
+      {"block", "shape", "rings", "outer_radius", ">= inner_radius + ring_spacing",
+       [](const Entry& e, const Deck&) -> Got {
+         if (e.number("outer_radius") >= e.number("inner_radius") + e.number("ring_spacing")) return std::nullopt;
+         return show(e.number("outer_radius"));
+       }},
+  };
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Ranges
+
+bool Range::contains(double v, int dimension) const {
+  switch (kind) {
+    case Kind::any: return true;
+    case Kind::above: return v > lo;
+    case Kind::at_least: return v >= lo;
+    case Kind::below: return v < hi;
+    case Kind::within: return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+    case Kind::zero_or_at_least: return v == 0.0 || v >= lo;
+    case Kind::axis: return v >= 0.0 && v < dimension;
+  }
+  return false;
+}
+
+std::string Range::text() const {
+  switch (kind) {
+    case Kind::any: return "";
+    case Kind::above: return "> " + show(lo);
+    case Kind::at_least: return ">= " + show(lo);
+    case Kind::below: return "< " + show(hi);
+    case Kind::within:
+      return std::string("in ") + (lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]");
+    case Kind::zero_or_at_least: return "0 or >= " + show(lo);
+    case Kind::axis: return "0 .. dimension - 1";
+  }
+  return "";
+}
+
+Range above(double lo, const char* note) { return {Range::Kind::above, lo, 0.0, false, false, note}; }
+Range at_least(double lo, const char* note) { return {Range::Kind::at_least, lo, 0.0, false, false, note}; }
+Range below(double hi, const char* note) { return {Range::Kind::below, 0.0, hi, false, false, note}; }
+Range within(double lo, double hi, bool lo_open, bool hi_open) { return {Range::Kind::within, lo, hi, lo_open, hi_open}; }
+Range zero_or_at_least(double lo) { return {Range::Kind::zero_or_at_least, lo}; }
+Range an_axis() { return {Range::Kind::axis}; }
+
+// ---------------------------------------------------------------------------
+// Key declarations
+
+KeySpec key(const char* section, const char* name, KeyType type, Quantity quantity) {
+  KeySpec k;
+  k.section = section;
+  k.key = name;
+  k.type = type;
+  k.quantity = quantity;
+  return k;
+}
+
+KeySpec choice(const char* section, const char* name, const ChoiceFamily& family) {
+  KeySpec k = key(section, name, KeyType::choice);
+  k.family = &family;
+  k.fallback.kind = Default::Kind::first_choice;
+  return k;
+}
+
+KeySpec& KeySpec::by_default(std::string toml_text) {
+  fallback = {Default::Kind::value, std::move(toml_text), {}};
+  return *this;
+}
+KeySpec& KeySpec::required() {
+  fallback = {Default::Kind::required, "", {}};
+  return *this;
+}
+KeySpec& KeySpec::optional(std::string absent_means) {
+  fallback = {Default::Kind::none, std::move(absent_means), {}};
+  return *this;
+}
+KeySpec& KeySpec::derived(std::string rule_text, DeriveRule rule) {
+  fallback = {Default::Kind::derived, std::move(rule_text), std::move(rule)};
+  return *this;
+}
+KeySpec& KeySpec::range(Range r) {
+  limits = r;
+  return *this;
+}
+KeySpec& KeySpec::when(const char* selector, const char* value) {
+  variant_key = selector;
+  variant_value = value;
+  return *this;
+}
+KeySpec& KeySpec::doc(const char* text) {
+  description = text;
+  return *this;
+}
+
+std::string KeySpec::default_text() const {
+  switch (fallback.kind) {
+    case Default::Kind::required: return "required";
+    case Default::Kind::value:
+      return "= " + fallback.text + (type == KeyType::vector && fallback.text.find('[') == std::string::npos
+                                         ? " (every component)"
+                                         : "");
+    case Default::Kind::first_choice: return "= \"" + std::string(family->entries.front().name) + "\"";
+    case Default::Kind::derived: return "= derived: " + fallback.text;
+    case Default::Kind::none: return "optional (absent: " + fallback.text + ")";
+  }
+  return "";
+}
+
+std::string KeySpec::allowed_text() const {
+  if (family) return "one of " + family->allowed();
+  if (names) return names_text;
+  std::string r = limits.text();
+  if (r.empty()) return r;
+  if (type == KeyType::vector || type == KeyType::integers) r += " along every axis";
+  if (type == KeyType::list) r += " for every entry";
+  return r;
+}
+
+std::string KeySpec::variant_text() const {
+  if (!variant_key) return "";
+  return std::string(variant_key) + " = \"" + variant_value + "\"";
+}
+
+// ---------------------------------------------------------------------------
+// Entries
+
+const EntryItem* Entry::find(std::string_view key) const {
+  for (const EntryItem& it : items)
+    if (key == it.spec->key) return &it;
+  return nullptr;
+}
+
+namespace {
+template <class V>
+const V& get_as(const Entry& e, std::string_view key) {
+  const EntryItem* it = e.find(key);
+  if (!it) throw std::logic_error("deck binding: " + e.path + "." + std::string(key) + " has no value");
+  const V* v = std::get_if<V>(&it->value);
+  if (!v) throw std::logic_error("deck binding: " + e.path + "." + std::string(key) + " read as another type");
+  return *v;
+}
+template <class V, class Out>
+void assign_as(const Entry& e, std::string_view key, Out& out) {
+  if (e.has(key)) out = static_cast<Out>(get_as<V>(e, key));
+}
+}  // namespace
+
+double Entry::number(std::string_view key) const { return get_as<double>(*this, key); }
+long Entry::integer(std::string_view key) const { return get_as<long>(*this, key); }
+bool Entry::flag(std::string_view key) const { return get_as<bool>(*this, key); }
+const std::string& Entry::text(std::string_view key) const { return get_as<std::string>(*this, key); }
+const std::vector<double>& Entry::numbers(std::string_view key) const { return get_as<std::vector<double>>(*this, key); }
+const std::vector<long>& Entry::integers(std::string_view key) const { return get_as<std::vector<long>>(*this, key); }
+
+void Entry::assign(std::string_view key, double& out) const { assign_as<double>(*this, key, out); }
+void Entry::assign(std::string_view key, long& out) const { assign_as<long>(*this, key, out); }
+void Entry::assign(std::string_view key, int& out) const { assign_as<long>(*this, key, out); }
+void Entry::assign(std::string_view key, bool& out) const { assign_as<bool>(*this, key, out); }
+void Entry::assign(std::string_view key, std::string& out) const { assign_as<std::string>(*this, key, out); }
+void Entry::assign(std::string_view key, std::filesystem::path& out) const {
+  if (has(key)) out = std::filesystem::path(text(key));
+}
+void Entry::assign(std::string_view key, std::vector<double>& out) const { assign_as<std::vector<double>>(*this, key, out); }
+void Entry::assign(std::string_view key, std::vector<long>& out) const { assign_as<std::vector<long>>(*this, key, out); }
+
+double block_mean_spacing(const Entry& b) {
+  if (b.has("ring_spacing")) return std::sqrt(b.number("ring_spacing") * b.number("arc_spacing"));
+  if (b.has("spacing")) return b.number("spacing");
+  const std::vector<double>& size = b.numbers("size");
+  const std::vector<long>& count = b.integers("count");
+  double volume = 1.0;
+  for (std::size_t a = 0; a < size.size(); ++a) volume *= size[a] / static_cast<double>(count[a]);
+  return std::pow(volume, 1.0 / static_cast<double>(size.size()));
+}
+
+// ---------------------------------------------------------------------------
+// Families the deck itself declares
+
+const ChoiceFamily& mie_gruneisen_forms() {
+  static const ChoiceFamily f{"material.form",
+                              {{"consistent", "Gamma rho = Gamma0 rho0 (PUFF), thermodynamically consistent"},
+                               {"literal", "Gamma constant, as eq. (9) is printed"}}};
+  return f;
+}
+
+const ChoiceFamily& table1_materials() {
+  static const ChoiceFamily f{"material.library",
+                              {{"copper", "the paper's Table 1 copper (physics/eos.cpp)"},
+                               {"aluminium", "the paper's Table 1 aluminium"},
+                               {"zinc", "the paper's Table 1 zinc"},
+                               {"aluminum", "aluminium (US spelling)"}}};
+  return f;
+}
+
+const std::vector<SectionSpec>& deck_sections() {
+  static const std::vector<SectionSpec> all{
+      {"case", false, false, ""},
+      {"numerics", false, false, ""},
+      {"viscosity", false, false, ""},
+      {"artificial_stress", false, false, ""},
+      {"output", false, false, ""},
+      {"body_force", false, false, ""},
+      {"perturbation", false, false, ""},
+      {"boundary", true, false, ""},
+      {"material", true, true, "[[material]]"},
+      {"block", true, true, "[[block]] of particles"},
+  };
+  return all;
+}
+
+const std::vector<KeySpec>& deck_keys() {
+  static const std::vector<KeySpec> all = declare_keys();
+  return all;
+}
+
+const std::vector<TableRule>& deck_table_rules() {
+  static const std::vector<TableRule> all = declare_rules();
+  return all;
+}
+
+}  // namespace sph::driver
+
+namespace sph::driver {
+
+std::string describe_deck_keys() {
+  std::ostringstream out;
+  out << "Deck keys, by section. Values are SI numbers or strings with a unit (\"5.55 km/s\"); a key marked\n"
+         "\"only with k = v\" belongs to the tables whose k is v. Choices list their entries (and the\n"
+         "dimensions that have them).\n";
+  for (const SectionSpec& s : deck_sections()) {
+    out << "\n" << (s.array ? "[[" : "[") << s.name << (s.array ? "]]" : "]") << "\n";
+    for (const KeySpec& k : deck_keys()) {
+      if (std::string_view(k.section) != s.name) continue;
+      out << "  " << k.key;
+      if (k.quantity != Quantity::dimensionless) out << " [" << si_unit(k.quantity) << "]";
+      out << " " << k.default_text();
+      if (const std::string a = k.allowed_text(); !a.empty()) out << "; " << a;
+      if (k.variant_key) out << "; only with " << k.variant_text();
+      out << "\n      " << k.description << "\n";
+      if (k.family) out << k.family->describe("        ");
+    }
+    for (const TableRule& r : deck_table_rules()) {
+      if (std::string_view(r.section) != s.name) continue;
+      out << "    rule" << (r.variant_key ? std::string(" (") + r.variant_key + " = \"" + r.variant_value + "\")" : "")
+          << ": " << r.key << " must be " << r.text << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace sph::driver
