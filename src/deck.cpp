@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -24,10 +26,13 @@ std::string show(double v) {
 
 int line_of(const toml::node* n) { return n ? static_cast<int>(n->source().begin.line) : 0; }
 
-/// The deck file and the paths --set replaced.
+/// The deck file, the paths --set replaced and, for a resolved record, its
+/// lines (whose comments carry the origins).
 struct Source {
   std::string file;
   std::set<std::string> overridden;
+  std::vector<std::string> lines;
+  bool record = false;  ///< the file is a resolved record (resolved_toml)
 
   /// The path, or a table or entry holding it, was replaced by --set.
   bool is_overridden(std::string path) const {
@@ -46,12 +51,31 @@ struct Source {
   [[noreturn]] void fail(const std::string& path, int line, const std::string& what) const {
     throw DeckError(where(path, line) + ": " + what);
   }
-  /// Where a value given in the file came from: "--set" or "deck line N".
+  /// Where a value given in the file came from: "--set", "deck line N", or
+  /// in a resolved record the origin its comment names.
   std::string origin(const std::string& path, const toml::node& n) const {
     if (is_overridden(path)) return "--set";
+    if (record) {
+      const auto end = n.source().end;
+      if (end.line >= 1 && end.line <= lines.size() && end.column >= 1) {
+        const std::string& text = lines[end.line - 1];
+        static const std::regex comment(R"(^\s*#\s*\[[^\]]*\]\s*(default|deck line \d+|--set|derived: .*\S)\s*$)");
+        std::smatch m;
+        // toml++ counts columns in code points: find the byte after the value.
+        std::size_t byte = 0;
+        for (std::size_t points = 1; byte < text.size() && points < end.column; ++points)
+          do ++byte;
+          while (byte < text.size() && (static_cast<unsigned char>(text[byte]) & 0xC0u) == 0x80u);
+        const std::string rest = text.substr(byte);
+        if (std::regex_match(rest, m, comment)) return m[1];
+      }
+    }
     return "deck line " + std::to_string(line_of(&n));
   }
 };
+
+const char* const kRecordHeader =
+    "# sph resolved deck: every key after defaults and --set, values in SI; comments: [unit] origin";
 
 // ---------------------------------------------------------------------------
 // Values
@@ -228,6 +252,7 @@ class TableReader {
     for (const KeySpec* k : specs_)
       if (applies(*k) && k->fallback.kind == Default::Kind::derived && !e_.has(k->key)) derive(*k);
     std::sort(e_.items.begin(), e_.items.end(), [](const EntryItem& a, const EntryItem& b) { return a.spec < b.spec; });
+    if (src_.record) confirm_record_origins();
     return e_;
   }
 
@@ -320,6 +345,29 @@ class TableReader {
     if (!d.value) src_.fail(p, 0, "required key is missing: " + d.missing + " (" + about(k) + ")");
     if (auto bad = check_value(*d.value, k, e_.dimension, deck_)) src_.fail(p, 0, *bad + " (derived: " + k.fallback.text + ")");
     e_.items.push_back({&k, std::move(*d.value), "derived: " + k.fallback.text, 0});
+  }
+
+  /// A resolved record's comments say "default" or "derived: <rule>"; keep
+  /// that only where the value still is the default or the rule's value (an
+  /// edited record says "deck line N").
+  void confirm_record_origins() {
+    for (EntryItem& it : e_.items) {
+      if (it.line == 0) continue;
+      const KeySpec& k = *it.spec;
+      bool same = false;
+      if (it.origin == "default") {
+        same = (k.fallback.kind == Default::Kind::value || k.fallback.kind == Default::Kind::first_choice) &&
+               default_value(k, path(k.key), e_.dimension, src_) == it.value;
+      } else if (it.origin.rfind("derived: ", 0) == 0) {
+        if (k.fallback.kind == Default::Kind::derived && it.origin == "derived: " + k.fallback.text) {
+          const Derived d = k.fallback.from_file_name ? Derived{it.value, ""} : k.fallback.rule(e_, deck_);
+          same = d.value && *d.value == it.value;
+        }
+      } else {
+        continue;
+      }
+      if (!same) it.origin = "deck line " + std::to_string(it.line);
+    }
   }
 
   const toml::table* table_;
@@ -552,6 +600,43 @@ std::string section_title(const SectionSpec& s) {
   return s.array ? "[[" + std::string(s.name) + "]]" : std::string(s.name);
 }
 
+// ---------------------------------------------------------------------------
+// The resolved record's text
+
+/// A double that TOML reads back as the same double: %.17g, with ".0" where
+/// that would look like an integer (so -0.0 stays negative zero).
+std::string toml_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s(buf);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string toml_text(const DeckValue& v) {
+  struct Visit {
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(long x) const { return std::to_string(x); }
+    std::string operator()(double x) const { return toml_number(x); }
+    std::string operator()(const std::string& s) const {
+      std::ostringstream out;  // one line: a basic string, escaped by toml++ itself (UTF-8 kept readable)
+      out << toml::toml_formatter{toml::value<std::string>{s}, toml::format_flags::allow_unicode_strings};
+      return out.str();
+    }
+    std::string operator()(const std::vector<long>& xs) const {
+      std::string out;
+      for (long x : xs) out += (out.empty() ? "" : ", ") + std::to_string(x);
+      return "[" + out + "]";
+    }
+    std::string operator()(const std::vector<double>& xs) const {
+      std::string out;
+      for (double x : xs) out += (out.empty() ? "" : ", ") + toml_number(x);
+      return "[" + out + "]";
+    }
+  };
+  return std::visit(Visit{}, v);
+}
+
 }  // namespace
 
 std::string ResolvedKey::path() const {
@@ -559,8 +644,11 @@ std::string ResolvedKey::path() const {
 }
 
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  Source src{file.string(), {}};
-  if (!std::ifstream(file)) throw DeckError(src.file + ": cannot read the deck (no such file, or not readable)");
+  Source src{file.string(), {}, {}, false};
+  std::ifstream in(file);
+  if (!in) throw DeckError(src.file + ": cannot read the deck (no such file, or not readable)");
+  for (std::string line; std::getline(in, line);) src.lines.push_back(line);
+  src.record = !src.lines.empty() && src.lines.front() == kRecordHeader;
   toml::table root;
   try {
     root = toml::parse_file(file.string());
@@ -597,6 +685,37 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
     }
   }
   return deck;
+}
+
+std::string resolved_toml(const Deck& deck) {
+  std::ostringstream out;
+  out << kRecordHeader << "\n";
+  const ResolvedKey* previous = nullptr;
+  for (const ResolvedKey& r : deck.resolved) {
+    if (!previous || previous->section != r.section || previous->index != r.index)
+      out << "\n" << (r.array ? "[[" : "[") << r.section << (r.array ? "]]" : "]") << "\n";
+    previous = &r;
+    out << r.key << " = " << toml_text(r.value) << "  # [" << si_unit(r.quantity) << "] " << r.origin << "\n";
+  }
+  return out.str();
+}
+
+output::JsonObject resolved_json(const Deck& deck) {
+  output::JsonObject all;
+  for (const ResolvedKey& r : deck.resolved) {
+    output::JsonObject o;
+    std::visit(
+        [&](const auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<V, std::vector<long>>) o.set("value", std::vector<double>(v.begin(), v.end()));
+          else o.set("value", v);
+        },
+        r.value);
+    o.set("unit", si_unit(r.quantity));
+    o.set("origin", r.origin);
+    all.set(r.path(), std::move(o));
+  }
+  return all;
 }
 
 }  // namespace sph::driver

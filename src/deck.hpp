@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "output/summary_json.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/eos.hpp"
 #include "physics/spall.hpp"
@@ -121,7 +122,7 @@ struct Deck {
   std::vector<double> gravity;  ///< body force per unit mass, one value per dimension
   PerturbationSpec perturbation;
   /// Every key after defaults and overrides, in the schema's order, with its
-  /// value, unit and origin.
+  /// value, unit and origin (resolved_toml, resolved_json).
   std::vector<ResolvedKey> resolved;
 };
 
@@ -138,5 +139,15 @@ std::string describe_deck_keys();
 /// Parse, apply `overrides` ("section.key=value", "block.1.density=2.0") and
 /// validate. Throws DeckError.
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+/// The resolved record as a deck: every key of `deck.resolved`, numbers in SI
+/// with round-trip precision, each followed by "# [unit] origin". Loading it
+/// gives the same Deck (and the same record: the origins are read back from
+/// the comments).
+std::string resolved_toml(const Deck& deck);
+
+/// The resolved record as JSON: {"numerics.courant": {"value": 0.3, "unit": "-",
+/// "origin": "default"}, ...}, in order.
+output::JsonObject resolved_json(const Deck& deck);
 
 }  // namespace sph::driver

@@ -116,7 +116,8 @@ std::vector<KeySpec> declare_keys() {
           .derived("out/<deck file name>",
                    [](const Entry&, const Deck& d) -> Derived {
                      return {DeckValue((std::filesystem::path("out") / d.file.stem()).string()), ""};
-                   })
+                   },
+                   true)
           .doc("output folder"),
       key("output", "interval", T::number, Q::time)
           .derived("end_time / 20", [](const Entry&, const Deck& d) -> Derived { return {DeckValue(d.end_time / 20.0), ""}; })
@@ -410,19 +411,19 @@ KeySpec choice(const char* section, const char* name, const ChoiceFamily& family
 }
 
 KeySpec& KeySpec::by_default(std::string toml_text) {
-  fallback = {Default::Kind::value, std::move(toml_text), {}};
+  fallback = {Default::Kind::value, std::move(toml_text), {}, false};
   return *this;
 }
 KeySpec& KeySpec::required() {
-  fallback = {Default::Kind::required, "", {}};
+  fallback = {Default::Kind::required, "", {}, false};
   return *this;
 }
 KeySpec& KeySpec::optional(std::string absent_means) {
-  fallback = {Default::Kind::none, std::move(absent_means), {}};
+  fallback = {Default::Kind::none, std::move(absent_means), {}, false};
   return *this;
 }
-KeySpec& KeySpec::derived(std::string rule_text, DeriveRule rule) {
-  fallback = {Default::Kind::derived, std::move(rule_text), std::move(rule)};
+KeySpec& KeySpec::derived(std::string rule_text, DeriveRule rule, bool from_file_name) {
+  fallback = {Default::Kind::derived, std::move(rule_text), std::move(rule), from_file_name};
   return *this;
 }
 KeySpec& KeySpec::range(Range r) {

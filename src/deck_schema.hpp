@@ -81,6 +81,9 @@ struct Default {
   Kind kind = Kind::required;
   std::string text;
   DeriveRule rule;
+  /// derived from the deck's file name (output.directory): a resolved record,
+  /// a file of another name, cannot re-derive it, and keeps the origin it says.
+  bool from_file_name = false;
 };
 
 /// One declared key. Built with the fluent setters: the declaration reads
@@ -104,7 +107,7 @@ struct KeySpec {
   KeySpec& by_default(std::string toml_text);
   KeySpec& required();
   KeySpec& optional(std::string absent_means);
-  KeySpec& derived(std::string rule_text, DeriveRule rule);
+  KeySpec& derived(std::string rule_text, DeriveRule rule, bool from_file_name = false);
   KeySpec& range(Range r);
   KeySpec& when(const char* selector, const char* value);
   KeySpec& doc(const char* text);

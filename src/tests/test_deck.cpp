@@ -3,7 +3,10 @@
 // listing. Decks are written from string literals to a temporary directory.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -854,4 +857,215 @@ TEST_CASE("deck: defaults come from the schema, once", "[deck]") {
   // A key that does not apply is not in the record.
   CHECK(std::none_of(d.resolved.begin(), d.resolved.end(),
                      [](const ResolvedKey& r) { return r.key == "target_neighbours" || r.key == "k1"; }));
+}
+
+// ---------------------------------------------------------------------------
+// The resolved record
+
+namespace {
+
+/// Every member of a Deck, doubles as hex floats (%a: exact, signed zeros
+/// kept), so that equal text means bitwise-equal values.
+std::string members(const Deck& k) {
+  std::string out;
+  auto d = [&](const char* n, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s=%a\n", n, v);
+    out += buf;
+  };
+  auto s = [&](const char* n, const std::string& v) { out += std::string(n) + "='" + v + "'\n"; };
+  auto vd = [&](const char* n, const std::vector<double>& v) {
+    out += std::string(n) + "[" + std::to_string(v.size()) + "]\n";
+    for (double x : v) d(" ", x);
+  };
+  s("title", k.title);
+  d("dimension", k.dimension);
+  s("kernel", k.kernel);
+  s("rule", k.smoothing_length_rule);
+  d("max_h", k.max_smoothing_length_factor);
+  s("density", k.density);
+  s("symmetrisation", k.kernel_symmetrisation);
+  d("target", k.target_neighbours);
+  s("formulation", k.formulation);
+  d("courant", k.courant);
+  d("end_time", k.end_time);
+  d("max_steps", static_cast<double>(k.max_steps));
+  d("skin", k.neighbour_skin);
+  d("alpha", k.viscosity.alpha);
+  d("beta", k.viscosity.beta);
+  d("epsilon", k.viscosity.epsilon);
+  d("background", k.pressure_terms.background_pressure);
+  d("stress", k.pressure_terms.artificial_stress.epsilon);
+  d("exponent", k.pressure_terms.artificial_stress.exponent);
+  d("dp_h", k.pressure_terms.artificial_stress.spacing_over_h);
+  d("output", k.output_enabled);
+  s("directory", k.output_directory.string());
+  d("interval", k.output_interval);
+  vd("times", k.output_times);
+  for (const auto& m : k.materials) {
+    s("material", m.name);
+    d("p_min", m.spall.minimum_pressure);
+    d("rho_ref", m.reference_density);
+    d("eos", static_cast<double>(m.eos.index()));
+    if (auto* g = std::get_if<sph::physics::IdealGas>(&m.eos)) d("gamma", g->gamma);
+    if (auto* g = std::get_if<sph::physics::IsothermalGas>(&m.eos)) {
+      d("c", g->sound_speed);
+      d("rho0", g->reference_density);
+      d("p0", g->reference_pressure);
+    }
+    if (auto* g = std::get_if<sph::physics::MieGruneisen>(&m.eos)) {
+      d("k1", g->k1);
+      d("k2", g->k2);
+      d("k3", g->k3);
+      d("gamma0", g->gamma0);
+      d("rho0", g->rho0);
+      d("form", static_cast<double>(g->form));
+    }
+  }
+  for (const auto& b : k.blocks) {
+    s("shape", b.shape);
+    d("material", static_cast<double>(b.material));
+    vd("lower", b.lower);
+    vd("velocity", b.velocity);
+    vd("centre", b.centre);
+    vd("reference_point", b.reference_point);
+    vd("count", std::vector<double>(b.count.begin(), b.count.end()));
+    vd("cell", b.cell);
+    d("spacing", b.spacing);
+    d("h", b.smoothing_length);
+    d("rho", b.density);
+    d("e", b.specific_internal_energy);
+    d("rotation", b.rotation);
+    d("inner", b.inner_radius);
+    d("outer", b.outer_radius);
+    d("ring", b.ring_spacing);
+    d("arc", b.arc_spacing);
+    d("hydrostatic", b.hydrostatic);
+  }
+  for (const auto& b : k.boundaries) {
+    s("boundary", b.type);
+    vd("point", b.point);
+    vd("normal", b.normal);
+    vd("centre", b.centre);
+    d("radius", b.radius);
+    d("lower", b.lower);
+    d("upper", b.upper);
+    d("axis", b.axis);
+  }
+  vd("gravity", k.gravity);
+  s("perturbation", k.perturbation.kind);
+  d("u0", k.perturbation.u0);
+  d("v0", k.perturbation.v0);
+  d("wavelength", k.perturbation.wavelength);
+  d("interface", k.perturbation.interface);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("deck: the resolved record loads back to the same deck and the same record", "[deck]") {
+  using sph::driver::resolved_toml;
+  TempDir tmp;
+  struct Case {
+    const char* deck;
+    std::vector<std::string> overrides;
+  };
+  const std::vector<Case> cases = {
+      {"cu_al_impact.toml", {"numerics.end_time=2us", "block.0.velocity=[-0.0, \"-6 km/s\"]"}},
+      {"sod.toml", {"numerics.smoothing_length_rule=steinmetz_muller", "block.1.density=0.1"}},
+      {"sod_equal_mass.toml", {}},
+      {"explosion.toml", {"numerics.courant=0.25"}},
+      {"jet.toml", {}},
+      {"rayleigh_taylor.toml", {"numerics.kernel=wendland_c4"}},
+      {"zn_rod_plate.toml", {"material.0.k1=\"700 kbar\""}},
+      {"zn_rod_plate_fine.toml", {}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.deck);
+    const Deck first = load_deck(SPH_SOURCE_DIR "/cases/" + std::string(c.deck), c.overrides);
+    const std::string text = resolved_toml(first);
+    const Deck second = load_deck(tmp.write(std::string("resolved_") + c.deck, text));
+    CHECK(resolved_toml(second) == text);
+    CHECK(members(second) == members(first));
+    // The output folder is named, not re-derived from the record's own file name.
+    CHECK(second.output_directory == first.output_directory);
+    CHECK_THAT(text, Catch::Contains("directory = \"" + first.output_directory.string() + "\""));
+  }
+  const Deck cu = load_deck(kImpactDeck, {"block.0.velocity=[-0.0, 1.0]"});
+  const Deck again = load_deck(tmp.write("cu.toml", resolved_toml(cu)));
+  CHECK(std::signbit(again.blocks[0].velocity[0]));  // -0.0 survives
+}
+
+TEST_CASE("deck: the resolved record says unit and origin of every key, in SI", "[deck]") {
+  using sph::driver::resolved_toml;
+  TempDir tmp;
+  const Deck d = load_deck(kImpactDeck, {"numerics.end_time=2us"});
+  const std::string text = resolved_toml(d);
+  CHECK_THAT(text, Catch::Contains("end_time = 1.9999999999999999e-06  # [s] --set\n"));
+  CHECK_THAT(text, Catch::Contains("neighbour_skin = 0.20000000000000001  # [-] default\n"));
+  CHECK_THAT(text, Catch::Contains("courant = 0.29999999999999999  # [-] deck line 27\n"));
+  CHECK_THAT(text, Catch::Contains("directory = \"out/cu_al_impact\"  # [-] derived: out/<deck file name>\n"));
+  CHECK_THAT(text, Catch::Contains("[[material]]\nname = \"copper\"  # [-] deck line"));
+  CHECK_THAT(text, Catch::Contains("k1 = 140700000000.0  # [Pa] derived: from library\n"));
+  CHECK_THAT(text, Catch::Contains("count = [96, 30]  # [-] deck line"));
+  // One line per key, each with its comment (and the section headers, blank lines and the header).
+  std::istringstream in(text);
+  std::size_t keys = 0;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#' && line[0] != '[') {
+      ++keys;
+      CHECK_THAT(line, Catch::Matches(".* = .*  # \\[[^\\]]+\\] (default|deck line [0-9]+|--set|derived: .+)"));
+    }
+  CHECK(keys == d.resolved.size());
+
+  SECTION("an edited record says where the new value is") {
+    std::string edited = text;
+    const std::string from = "neighbour_skin = 0.20000000000000001  # [-] default";
+    edited.replace(edited.find(from), from.size(), "neighbour_skin = 0.25  # [-] default");
+    const std::string k1 = "k1 = 140700000000.0  # [Pa] derived: from library";
+    edited.replace(edited.find(k1), k1.size(), "k1 = 1.5e11  # [Pa] derived: from library");
+    const fs::path file = tmp.write("edited.toml", edited);
+    const Deck e = load_deck(file);
+    CHECK(e.neighbour_skin == 0.25);
+    const std::string again = resolved_toml(e);
+    CHECK_THAT(again, Catch::Contains("neighbour_skin = 0.25  # [-] deck line " +
+                                      std::to_string(line_of(edited, "neighbour_skin = 0.25"))));
+    CHECK_THAT(again, Catch::Contains("k1 = 150000000000.0  # [Pa] deck line " +
+                                      std::to_string(line_of(edited, "k1 = 1.5e11"))));
+    CHECK_THAT(again, Catch::Contains("k2 = 287100000000.0  # [Pa] derived: from library"));  // untouched
+  }
+}
+
+TEST_CASE("deck: the resolved record keeps titles with quotes and backslashes", "[deck]") {
+  using sph::driver::resolved_toml;
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "title = \"test\"";
+  const std::string title = "a \"quoted\" title with a \\ backslash, a # and a tab\t, Gr\u00fcneisen \u00a71.2";
+  text.replace(text.find(from), from.size(),
+               "title = \"a \\\"quoted\\\" title with a \\\\ backslash, a # and a tab\\t, Gr\u00fcneisen \u00a71.2\"");
+  const Deck d = load_deck(tmp.write("title.toml", text));
+  REQUIRE(d.title == title);
+  const std::string record = resolved_toml(d);
+  const Deck again = load_deck(tmp.write("title_resolved.toml", record));
+  CHECK(again.title == title);
+  CHECK(resolved_toml(again) == record);
+  CHECK_THAT(record, Catch::Contains("title = \"a \\\"quoted\\\" title with a \\\\ backslash, a # and a tab\\t, Gr\u00fcneisen"));
+  // and from --set, as a literal string
+  const Deck set = load_deck(tmp.write("title.toml", text), {"case.title='it''s \\ \"so\"'"});
+  CHECK(load_deck(tmp.write("set_resolved.toml", resolved_toml(set))).title == set.title);
+}
+
+TEST_CASE("deck: resolved_json gives value, unit and origin per key path", "[deck]") {
+  const Deck d = load_deck(kImpactDeck, {"block.1.density=2700"});
+  const sph::output::JsonObject j = sph::driver::resolved_json(d);
+  CHECK(j.size() == d.resolved.size());
+  CHECK(j.contains("numerics.end_time"));
+  CHECK(j.contains("block.1.density"));
+  CHECK(j.contains("material.0.k1"));
+  const std::string text = j.dump(0);
+  CHECK_THAT(text, Catch::Contains(R"("block.1.density":{"value":2700,"unit":"kg/m3","origin":"--set"})"));
+  CHECK_THAT(text, Catch::Contains(R"("numerics.neighbour_skin":{"value":0.20000000000000001,"unit":"-","origin":"default"})"));
+  CHECK_THAT(text, Catch::Contains(R"("block.0.count":{"value":[96,30],"unit":"-","origin":"deck line )"));
+  CHECK_THAT(text, Catch::Contains(R"("output.enabled":{"value":)"));
 }
