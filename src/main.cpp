@@ -1,6 +1,6 @@
 // sph: the command-line driver.
 //   sph run DECK [--threads N] [--out DIR] [--set section.key=value ...] [--max-steps N] [--no-output]
-//   sph keys     (every deck key with unit, default and meaning)
+//   sph keys     (every deck key: unit, default or derived rule, range or choices, variant, meaning)
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", options.quiet, "no progress lines");
   run->add_option("--progress", options.progress_every, "cycles between progress lines (default 100)");
 
-  auto* keys = app.add_subcommand("keys", "list every deck key with its unit, default and meaning");
+  auto* keys = app.add_subcommand(
+      "keys", "list every deck key: unit, default (or derived rule), range or allowed choices (with their "
+              "dimensions), the variant it applies to, and meaning");
 
   CLI11_PARSE(app, argc, argv);
 
