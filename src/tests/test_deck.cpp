@@ -3,7 +3,10 @@
 // listing. Decks are written from string literals to a temporary directory.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,6 +18,8 @@
 #include <vector>
 
 #include "src/deck.hpp"
+#include "src/deck_schema.hpp"
+#include "src/registry.hpp"
 #include "src/units.hpp"
 
 namespace fs = std::filesystem;
@@ -613,8 +618,10 @@ TEST_CASE("deck: describe_deck_keys lists every declared key with its SI unit", 
   const auto& keys = sph::driver::deck_keys();
   REQUIRE(!keys.empty());
 
-  // Parse the listing: "[section]" / "[[section]]" headers, then "  key [unit] = default".
-  std::map<std::string, std::map<std::string, std::string>> listed;  // section -> key -> rest of line
+  // Parse the listing: "[section]" / "[[section]]" headers, then
+  // "  key [unit] default; allowed; only with variant" (a key declared for
+  // two variants is listed twice).
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> listed;  // section -> key -> rests of lines
   std::istringstream in(text);
   std::string line, section;
   while (std::getline(in, line)) {
@@ -625,31 +632,42 @@ TEST_CASE("deck: describe_deck_keys lists every declared key with its SI unit", 
     } else if (line.size() > 2 && line.rfind("  ", 0) == 0 && line[2] != ' ') {
       const std::string entry = line.substr(2);
       const auto space = entry.find(' ');
-      listed[section][entry.substr(0, space)] = space == std::string::npos ? "" : entry.substr(space);
+      listed[section][entry.substr(0, space)].push_back(space == std::string::npos ? "" : entry.substr(space));
     }
   }
 
   std::size_t declared = 0;
   for (const auto& k : keys) {
     ++declared;
-    INFO("key " << k.section << "." << k.key);
-    REQUIRE(listed[k.section].count(k.key) == 1);
-    const std::string& rest = listed[k.section][k.key];
+    INFO("key " << k.section << "." << k.key << " " << k.variant_text());
+    const auto& lines = listed[k.section][k.key];
+    REQUIRE(!lines.empty());
+    // The line of this declaration: the one naming its variant (or none).
+    const std::string variant = k.variant_text();
+    std::string rest;
+    for (const std::string& l : lines)
+      if (variant.empty() ? l.find("only with") == std::string::npos : l.find("only with " + variant) != std::string::npos)
+        rest = l;
+    REQUIRE(!rest.empty());
     if (k.quantity != Quantity::dimensionless)
       CHECK_THAT(rest, Catch::StartsWith(std::string(" [") + sph::driver::si_unit(k.quantity) + "]"));
     else
       CHECK_THAT(rest, !Catch::StartsWith(" ["));
-    if (*k.default_text) CHECK_THAT(rest, Catch::Contains(std::string("= ") + k.default_text));
+    CHECK_THAT(rest, Catch::Contains(k.default_text()));
+    CHECK_THAT(rest, Catch::Contains(k.allowed_text()));
     CHECK_THAT(text, Catch::Contains(k.description));
   }
   std::size_t total = 0;
-  for (const auto& [s, entries] : listed) total += entries.size();
+  for (const auto& [s, entries] : listed)
+    for (const auto& [key, lines] : entries) total += lines.size();
   CHECK(total == declared);  // nothing listed that is not declared
 
-  CHECK(listed["block"]["spacing"] == " [m]");
-  CHECK_THAT(listed["numerics"]["end_time"], Catch::StartsWith(" [s]"));
+  REQUIRE(listed["block"]["spacing"].size() == 1);
+  CHECK_THAT(listed["block"]["spacing"][0], Catch::StartsWith(" [m]"));
+  CHECK_THAT(listed["numerics"]["end_time"][0], Catch::StartsWith(" [s] required"));
   CHECK_THAT(text, Catch::Contains("[[block]]"));
   CHECK_THAT(text, Catch::Contains("[[material]]"));
+  CHECK_THAT(text, Catch::Contains("[[boundary]]"));
   CHECK_THAT(text, Catch::Contains("[numerics]"));
 }
 
@@ -681,13 +699,373 @@ TEST_CASE("deck: a material's spall cut-off (minimum_pressure)", "[deck]") {
                     Catch::Contains("material.0.minimum_pressure") && Catch::Contains("< 0"));
 }
 
-TEST_CASE("deck: the Wendland C2 kernel is a 2D/3D choice with mean_h", "[deck]") {
+TEST_CASE("deck: the Wendland C2 kernel is a 2D/3D choice, with either symmetrisation", "[deck]") {
   TempDir tmp;
   const fs::path file = tmp.write("valid.toml", kValid1D);  // a 1D deck
   CHECK_THROWS_WITH(load_deck(file, {"numerics.kernel=wendland_c2"}), Catch::Contains("numerics.kernel"));
   const Deck d = load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml", {"numerics.kernel=wendland_c2"});
   CHECK(d.kernel == "wendland_c2");
-  CHECK_THROWS_WITH(load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml",
-                              {"numerics.kernel=wendland_c2", "numerics.kernel_symmetrisation=mean_kernel"}),
-                    Catch::Contains("numerics.kernel_symmetrisation"));
+  // The engine instantiates every kernel x symmetrisation: mean_kernel is no longer refused.
+  const Deck mk = load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml",
+                            {"numerics.kernel=wendland_c2", "numerics.kernel_symmetrisation=mean_kernel"});
+  CHECK(mk.kernel == "wendland_c2");
+  CHECK(mk.kernel_symmetrisation == "mean_kernel");
+}
+
+// ---------------------------------------------------------------------------
+// The schema: variants, the registry's allowed values, defaults
+
+TEST_CASE("deck: a key of another variant is refused, naming the variant it belongs to", "[deck]") {
+  TempDir tmp;
+  const std::string text = kCase1D + kNumerics + R"(
+[[material]]
+name = "gas"
+eos = "ideal_gas"
+k1 = "100 kbar"
+)" + kBlock1D;
+  const fs::path file = tmp.write("k1_gas.toml", text);
+  const std::string msg = load_error(file);
+  CHECK_THAT(msg, Catch::StartsWith(at_line(file, line_of(text, "k1 ="))));
+  CHECK_THAT(msg, Catch::Contains("material.0.k1"));
+  CHECK_THAT(msg, Catch::Contains("eos = \"ideal_gas\""));      // the variant of this table
+  CHECK_THAT(msg, Catch::Contains("eos = \"mie_gruneisen\""));  // the variant k1 belongs to
+  CHECK_THAT(msg, Catch::Contains("gamma"));                     // the keys this table may have
+
+  SECTION("a boundary's keys follow its type") {
+    const std::string wall = kValid1D + "\n[[boundary]]\ntype = \"wall\"\npoint = [0.0]\nnormal = [1.0]\nradius = 1.0\n";
+    const fs::path f = tmp.write("wall_radius.toml", wall);
+    const std::string m = load_error(f);
+    CHECK_THAT(m, Catch::StartsWith(at_line(f, line_of(wall, "radius ="))));
+    CHECK_THAT(m, Catch::Contains("boundary.0.radius"));
+    CHECK_THAT(m, Catch::Contains("type = \"circle_wall\""));
+  }
+  SECTION("an override of a key of another variant names --set") {
+    const std::string m = load_error(tmp.write("valid.toml", kValid1D), {"numerics.target_neighbours=40"});
+    CHECK_THAT(m, Catch::Contains("--set numerics.target_neighbours"));
+    CHECK_THAT(m, Catch::Contains("smoothing_length_rule = \"steinmetz_muller\""));
+    CHECK(load_deck(tmp.write("valid.toml", kValid1D),
+                    {"numerics.smoothing_length_rule=steinmetz_muller", "numerics.target_neighbours=40"})
+              .target_neighbours == 40.0);
+  }
+}
+
+TEST_CASE("deck: choice keys take their allowed values from the registry, by dimension", "[deck]") {
+  using namespace sph::driver;
+  TempDir tmp;
+  const fs::path file = tmp.write("valid.toml", kValid1D);  // 1D
+  SECTION("an unknown name lists the family's names for the deck's dimension") {
+    const std::string msg = load_error(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml", {"numerics.kernel=gaussian"});
+    CHECK_THAT(msg, Catch::Contains("--set numerics.kernel"));
+    CHECK_THAT(msg, Catch::Contains("must be " + kernels().allowed(2)));
+    CHECK_THAT(msg, Catch::Contains("'gaussian'"));
+    CHECK_THAT(load_error(file, {"numerics.smoothing_length_rule=adaptive"}),
+               Catch::Contains(smoothing_length_rules().allowed(1)));
+    CHECK_THAT(load_error(file, {"numerics.kernel_symmetrisation=mean"}), Catch::Contains(symmetrisations().allowed(1)));
+    CHECK_THAT(load_error(file, {"material.0.eos=stiffened_gas"}), Catch::Contains(equations_of_state().allowed(1)));
+  }
+  SECTION("a 2D/3D name in a 1D deck is refused, saying which dimensions have it") {
+    const std::string msg = load_error(file, {"numerics.kernel=wendland_c2"});
+    CHECK_THAT(msg, Catch::Contains("numerics.kernel: must be cubic_spline (wendland_c2, wendland_c4 are 2D/3D)"));
+    const std::string circle =
+        kValid1D + "\n[[boundary]]\ntype = \"circle_wall\"\ncentre = [0.0]\nradius = 1.0\n";
+    const fs::path f = tmp.write("circle.toml", circle);
+    const std::string m = load_error(f);
+    CHECK_THAT(m, Catch::StartsWith(at_line(f, line_of(circle, "circle_wall"))));
+    CHECK_THAT(m, Catch::Contains("boundary.0.type: must be wall or periodic (circle_wall is 2D)"));
+    CHECK_THAT(load_error(file, {"block.0.shape=rings"}), Catch::Contains("must be lattice (rings is 2D)"));
+  }
+  SECTION("every choice key is its family's key, and every variant names an entry of its selector") {
+    for (const KeySpec& k : deck_keys()) {
+      INFO(k.section << "." << k.key);
+      if (k.family) CHECK(std::string(k.family->key) == std::string(k.section) + "." + k.key);
+      if (!k.variant_key) continue;
+      const KeySpec* selector = nullptr;
+      for (const KeySpec& s : deck_keys())
+        if (std::string(s.section) == k.section && std::string(s.key) == k.variant_key) selector = &s;
+      REQUIRE(selector);
+      REQUIRE(selector->family);
+      CHECK(selector->family->find(k.variant_value));
+    }
+    for (const ChoiceFamily* f : families()) {  // and every family is a deck key
+      INFO(f->key);
+      CHECK(std::any_of(deck_keys().begin(), deck_keys().end(), [&](const KeySpec& k) { return k.family == f; }));
+    }
+  }
+}
+
+TEST_CASE("deck: Wendland C4 is a 2D/3D kernel; either Wendland kernel takes mean_kernel", "[deck]") {
+  TempDir tmp;
+  const std::string rt = SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml";  // 2D
+  CHECK(load_deck(rt, {"numerics.kernel=wendland_c4"}).kernel == "wendland_c4");
+  const Deck c2 = load_deck(rt, {"numerics.kernel=wendland_c2", "numerics.kernel_symmetrisation=mean_kernel"});
+  CHECK(c2.kernel_symmetrisation == "mean_kernel");
+  const Deck c4 = load_deck(rt, {"numerics.kernel=wendland_c4", "numerics.kernel_symmetrisation=mean_kernel"});
+  CHECK(c4.kernel == "wendland_c4");
+  CHECK(c4.kernel_symmetrisation == "mean_kernel");
+  const std::string msg = load_error(tmp.write("valid.toml", kValid1D), {"numerics.kernel=wendland_c4"});
+  CHECK_THAT(msg, Catch::Contains("--set numerics.kernel"));
+  CHECK_THAT(msg, Catch::Contains("must be cubic_spline"));
+  CHECK_THAT(msg, Catch::Contains("wendland_c4 are 2D/3D"));
+}
+
+TEST_CASE("deck: defaults come from the schema, once", "[deck]") {
+  using namespace sph::driver;
+  TempDir tmp;
+  const Deck d = load_deck(tmp.write("valid.toml", kValid1D));
+  auto spec = [](const char* section, const char* key) -> const KeySpec& {
+    for (const KeySpec& k : deck_keys())
+      if (std::string(k.section) == section && std::string(k.key) == key) return k;
+    throw std::logic_error("not declared");
+  };
+  auto resolved = [&](const std::string& path) -> const ResolvedKey& {
+    for (const ResolvedKey& r : d.resolved)
+      if (r.path() == path) return r;
+    throw std::logic_error(path + " not in the record");
+  };
+  // max_steps: the declared default is the loaded value (they once disagreed: 0 vs 1e9).
+  CHECK(spec("numerics", "max_steps").default_text() == "= 1000000000");
+  CHECK(d.max_steps == 1000000000L);
+  CHECK(resolved("numerics.max_steps").origin == "default");
+  CHECK(std::get<long>(resolved("numerics.max_steps").value) == d.max_steps);
+  CHECK(d.courant == 0.3);
+  CHECK(d.neighbour_skin == 0.2);
+  CHECK(d.viscosity.alpha == 1.0);
+  CHECK(d.viscosity.beta == 0.5);
+  CHECK(d.viscosity.epsilon == 0.01);
+  CHECK(d.pressure_terms.artificial_stress.exponent == 4);
+  CHECK(d.output_enabled);
+  // Choice defaults: the family's first entry.
+  CHECK(d.kernel == std::string(kernels().entries.front().name));
+  CHECK(d.formulation == std::string(pressure_forms().entries.front().name));
+  CHECK(d.density == std::string(density_modes().entries.front().name));
+  CHECK(d.smoothing_length_rule == std::string(smoothing_length_rules().entries.front().name));
+  CHECK(d.blocks[0].shape == std::string(block_shapes().entries.front().name));
+  // Derived defaults say their rule.
+  CHECK(resolved("output.interval").origin == "derived: end_time / 20");
+  CHECK(resolved("output.directory").origin == "derived: out/<deck file name>");
+  CHECK(resolved("numerics.kernel_symmetrisation").origin ==
+        "derived: mean_kernel with smoothing_length_rule = steinmetz_muller, else mean_h");
+  CHECK(d.kernel_symmetrisation == "mean_h");
+  CHECK(load_deck(tmp.write("valid.toml", kValid1D), {"numerics.smoothing_length_rule=steinmetz_muller"})
+            .kernel_symmetrisation == "mean_kernel");
+  CHECK(resolved("block.0.smoothing_length").origin.rfind("derived: 2 * mean spacing", 0) == 0);
+  CHECK(d.blocks[0].smoothing_length == 2 * 0.1);
+  // Given keys say where.
+  CHECK(resolved("numerics.courant").origin == "deck line " + std::to_string(line_of(kValid1D, "courant =")));
+  CHECK(resolved("numerics.courant").quantity == Quantity::dimensionless);
+  CHECK(resolved("numerics.end_time").quantity == Quantity::time);
+  // A key that does not apply is not in the record.
+  CHECK(std::none_of(d.resolved.begin(), d.resolved.end(),
+                     [](const ResolvedKey& r) { return r.key == "target_neighbours" || r.key == "k1"; }));
+}
+
+// ---------------------------------------------------------------------------
+// The resolved record
+
+namespace {
+
+/// Every member of a Deck, doubles as hex floats (%a: exact, signed zeros
+/// kept), so that equal text means bitwise-equal values.
+std::string members(const Deck& k) {
+  std::string out;
+  auto d = [&](const char* n, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s=%a\n", n, v);
+    out += buf;
+  };
+  auto s = [&](const char* n, const std::string& v) { out += std::string(n) + "='" + v + "'\n"; };
+  auto vd = [&](const char* n, const std::vector<double>& v) {
+    out += std::string(n) + "[" + std::to_string(v.size()) + "]\n";
+    for (double x : v) d(" ", x);
+  };
+  s("title", k.title);
+  d("dimension", k.dimension);
+  s("kernel", k.kernel);
+  s("rule", k.smoothing_length_rule);
+  d("max_h", k.max_smoothing_length_factor);
+  s("density", k.density);
+  s("symmetrisation", k.kernel_symmetrisation);
+  d("target", k.target_neighbours);
+  s("formulation", k.formulation);
+  d("courant", k.courant);
+  d("end_time", k.end_time);
+  d("max_steps", static_cast<double>(k.max_steps));
+  d("skin", k.neighbour_skin);
+  d("alpha", k.viscosity.alpha);
+  d("beta", k.viscosity.beta);
+  d("epsilon", k.viscosity.epsilon);
+  d("background", k.pressure_terms.background_pressure);
+  d("stress", k.pressure_terms.artificial_stress.epsilon);
+  d("exponent", k.pressure_terms.artificial_stress.exponent);
+  d("dp_h", k.pressure_terms.artificial_stress.spacing_over_h);
+  d("output", k.output_enabled);
+  s("directory", k.output_directory.string());
+  d("interval", k.output_interval);
+  vd("times", k.output_times);
+  for (const auto& m : k.materials) {
+    s("material", m.name);
+    d("p_min", m.spall.minimum_pressure);
+    d("rho_ref", m.reference_density);
+    d("eos", static_cast<double>(m.eos.index()));
+    if (auto* g = std::get_if<sph::physics::IdealGas>(&m.eos)) d("gamma", g->gamma);
+    if (auto* g = std::get_if<sph::physics::IsothermalGas>(&m.eos)) {
+      d("c", g->sound_speed);
+      d("rho0", g->reference_density);
+      d("p0", g->reference_pressure);
+    }
+    if (auto* g = std::get_if<sph::physics::MieGruneisen>(&m.eos)) {
+      d("k1", g->k1);
+      d("k2", g->k2);
+      d("k3", g->k3);
+      d("gamma0", g->gamma0);
+      d("rho0", g->rho0);
+      d("form", static_cast<double>(g->form));
+    }
+  }
+  for (const auto& b : k.blocks) {
+    s("shape", b.shape);
+    d("material", static_cast<double>(b.material));
+    vd("lower", b.lower);
+    vd("velocity", b.velocity);
+    vd("centre", b.centre);
+    vd("reference_point", b.reference_point);
+    vd("count", std::vector<double>(b.count.begin(), b.count.end()));
+    vd("cell", b.cell);
+    d("spacing", b.spacing);
+    d("h", b.smoothing_length);
+    d("rho", b.density);
+    d("e", b.specific_internal_energy);
+    d("rotation", b.rotation);
+    d("inner", b.inner_radius);
+    d("outer", b.outer_radius);
+    d("ring", b.ring_spacing);
+    d("arc", b.arc_spacing);
+    d("hydrostatic", b.hydrostatic);
+  }
+  for (const auto& b : k.boundaries) {
+    s("boundary", b.type);
+    vd("point", b.point);
+    vd("normal", b.normal);
+    vd("centre", b.centre);
+    d("radius", b.radius);
+    d("lower", b.lower);
+    d("upper", b.upper);
+    d("axis", b.axis);
+  }
+  vd("gravity", k.gravity);
+  s("perturbation", k.perturbation.kind);
+  d("u0", k.perturbation.u0);
+  d("v0", k.perturbation.v0);
+  d("wavelength", k.perturbation.wavelength);
+  d("interface", k.perturbation.interface);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("deck: the resolved record loads back to the same deck and the same record", "[deck]") {
+  using sph::driver::resolved_toml;
+  TempDir tmp;
+  struct Case {
+    const char* deck;
+    std::vector<std::string> overrides;
+  };
+  const std::vector<Case> cases = {
+      {"cu_al_impact.toml", {"numerics.end_time=2us", "block.0.velocity=[-0.0, \"-6 km/s\"]"}},
+      {"sod.toml", {"numerics.smoothing_length_rule=steinmetz_muller", "block.1.density=0.1"}},
+      {"sod_equal_mass.toml", {}},
+      {"explosion.toml", {"numerics.courant=0.25"}},
+      {"jet.toml", {}},
+      {"rayleigh_taylor.toml", {"numerics.kernel=wendland_c4"}},
+      {"zn_rod_plate.toml", {"material.0.k1=\"700 kbar\""}},
+      {"zn_rod_plate_fine.toml", {}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.deck);
+    const Deck first = load_deck(SPH_SOURCE_DIR "/cases/" + std::string(c.deck), c.overrides);
+    const std::string text = resolved_toml(first);
+    const Deck second = load_deck(tmp.write(std::string("resolved_") + c.deck, text));
+    CHECK(resolved_toml(second) == text);
+    CHECK(members(second) == members(first));
+    // The output folder is named, not re-derived from the record's own file name.
+    CHECK(second.output_directory == first.output_directory);
+    CHECK_THAT(text, Catch::Contains("directory = \"" + first.output_directory.string() + "\""));
+  }
+  const Deck cu = load_deck(kImpactDeck, {"block.0.velocity=[-0.0, 1.0]"});
+  const Deck again = load_deck(tmp.write("cu.toml", resolved_toml(cu)));
+  CHECK(std::signbit(again.blocks[0].velocity[0]));  // -0.0 survives
+}
+
+TEST_CASE("deck: the resolved record says unit and origin of every key, in SI", "[deck]") {
+  using sph::driver::resolved_toml;
+  TempDir tmp;
+  const Deck d = load_deck(kImpactDeck, {"numerics.end_time=2us"});
+  const std::string text = resolved_toml(d);
+  CHECK_THAT(text, Catch::Contains("end_time = 1.9999999999999999e-06  # [s] --set\n"));
+  CHECK_THAT(text, Catch::Contains("neighbour_skin = 0.20000000000000001  # [-] default\n"));
+  CHECK_THAT(text, Catch::Contains("courant = 0.29999999999999999  # [-] deck line 27\n"));
+  CHECK_THAT(text, Catch::Contains("directory = \"out/cu_al_impact\"  # [-] derived: out/<deck file name>\n"));
+  CHECK_THAT(text, Catch::Contains("[[material]]\nname = \"copper\"  # [-] deck line"));
+  CHECK_THAT(text, Catch::Contains("k1 = 140700000000.0  # [Pa] derived: from library\n"));
+  CHECK_THAT(text, Catch::Contains("count = [96, 30]  # [-] deck line"));
+  // One line per key, each with its comment (and the section headers, blank lines and the header).
+  std::istringstream in(text);
+  std::size_t keys = 0;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#' && line[0] != '[') {
+      ++keys;
+      CHECK_THAT(line, Catch::Matches(".* = .*  # \\[[^\\]]+\\] (default|deck line [0-9]+|--set|derived: .+)"));
+    }
+  CHECK(keys == d.resolved.size());
+
+  SECTION("an edited record says where the new value is") {
+    std::string edited = text;
+    const std::string from = "neighbour_skin = 0.20000000000000001  # [-] default";
+    edited.replace(edited.find(from), from.size(), "neighbour_skin = 0.25  # [-] default");
+    const std::string k1 = "k1 = 140700000000.0  # [Pa] derived: from library";
+    edited.replace(edited.find(k1), k1.size(), "k1 = 1.5e11  # [Pa] derived: from library");
+    const fs::path file = tmp.write("edited.toml", edited);
+    const Deck e = load_deck(file);
+    CHECK(e.neighbour_skin == 0.25);
+    const std::string again = resolved_toml(e);
+    CHECK_THAT(again, Catch::Contains("neighbour_skin = 0.25  # [-] deck line " +
+                                      std::to_string(line_of(edited, "neighbour_skin = 0.25"))));
+    CHECK_THAT(again, Catch::Contains("k1 = 150000000000.0  # [Pa] deck line " +
+                                      std::to_string(line_of(edited, "k1 = 1.5e11"))));
+    CHECK_THAT(again, Catch::Contains("k2 = 287100000000.0  # [Pa] derived: from library"));  // untouched
+  }
+}
+
+TEST_CASE("deck: the resolved record keeps titles with quotes and backslashes", "[deck]") {
+  using sph::driver::resolved_toml;
+  TempDir tmp;
+  std::string text = kValid1D;
+  const std::string from = "title = \"test\"";
+  const std::string title = "a \"quoted\" title with a \\ backslash, a # and a tab\t, Gr\u00fcneisen \u00a71.2";
+  text.replace(text.find(from), from.size(),
+               "title = \"a \\\"quoted\\\" title with a \\\\ backslash, a # and a tab\\t, Gr\u00fcneisen \u00a71.2\"");
+  const Deck d = load_deck(tmp.write("title.toml", text));
+  REQUIRE(d.title == title);
+  const std::string record = resolved_toml(d);
+  const Deck again = load_deck(tmp.write("title_resolved.toml", record));
+  CHECK(again.title == title);
+  CHECK(resolved_toml(again) == record);
+  CHECK_THAT(record, Catch::Contains("title = \"a \\\"quoted\\\" title with a \\\\ backslash, a # and a tab\\t, Gr\u00fcneisen"));
+  // and from --set, as a literal string
+  const Deck set = load_deck(tmp.write("title.toml", text), {"case.title='it''s \\ \"so\"'"});
+  CHECK(load_deck(tmp.write("set_resolved.toml", resolved_toml(set))).title == set.title);
+}
+
+TEST_CASE("deck: resolved_json gives value, unit and origin per key path", "[deck]") {
+  const Deck d = load_deck(kImpactDeck, {"block.1.density=2700"});
+  const sph::output::JsonObject j = sph::driver::resolved_json(d);
+  CHECK(j.size() == d.resolved.size());
+  CHECK(j.contains("numerics.end_time"));
+  CHECK(j.contains("block.1.density"));
+  CHECK(j.contains("material.0.k1"));
+  const std::string text = j.dump(0);
+  CHECK_THAT(text, Catch::Contains(R"("block.1.density":{"value":2700,"unit":"kg/m3","origin":"--set"})"));
+  CHECK_THAT(text, Catch::Contains(R"("numerics.neighbour_skin":{"value":0.20000000000000001,"unit":"-","origin":"default"})"));
+  CHECK_THAT(text, Catch::Contains(R"("block.0.count":{"value":[96,30],"unit":"-","origin":"deck line )"));
+  CHECK_THAT(text, Catch::Contains(R"("output.enabled":{"value":)"));
 }
