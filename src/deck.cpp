@@ -1,6 +1,7 @@
 #include "src/deck.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -603,12 +604,13 @@ std::string section_title(const SectionSpec& s) {
 // ---------------------------------------------------------------------------
 // The resolved record's text
 
-/// A double that TOML reads back as the same double: %.17g, with ".0" where
+/// A double that TOML reads back as the same double: the shortest text that
+/// round-trips (std::to_chars: 0.3, not 0.29999999999999999), with ".0" where
 /// that would look like an integer (so -0.0 stays negative zero).
 std::string toml_number(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  std::string s(buf);
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  std::string s(buf, end);
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }

@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <sstream>
 
+#include "output/atomic_file.hpp"
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
@@ -67,6 +68,8 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
   plan_.stem = deck.file.stem().string();
   plan_.deck_file = deck.file.string();
   plan_.title = deck.title;
+  plan_.resolved_toml = resolved_toml(deck);
+  plan_.resolved = resolved_json(deck);
   for (const MaterialSpec& m : deck.materials) {
     material_names_.push_back(m.name);
     eos_.push_back(m.eos);
@@ -202,6 +205,8 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   const bool snapshots = plan_.output_enabled && !options.no_output;
   const std::string& stem = plan_.stem;
   fs::create_directories(dir);
+  // The run as resolved (every key, its unit and origin): `sph run DIR/resolved.toml` repeats it.
+  output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
   std::optional<output::PvdSeries> series;
   if (snapshots) series.emplace(dir / (stem + ".pvd"));
 
@@ -283,6 +288,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   summary.set("seconds", shares);
   summary.set("start", totals_json(result.start));
   summary.set("end", totals_json(result.end));
+  summary.set("resolved", plan_.resolved);
   output::write_json_atomically(dir / "summary.json", summary);
   return result;
 }

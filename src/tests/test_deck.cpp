@@ -1001,12 +1001,12 @@ TEST_CASE("deck: the resolved record says unit and origin of every key, in SI", 
   TempDir tmp;
   const Deck d = load_deck(kImpactDeck, {"numerics.end_time=2us"});
   const std::string text = resolved_toml(d);
-  CHECK_THAT(text, Catch::Contains("end_time = 1.9999999999999999e-06  # [s] --set\n"));
-  CHECK_THAT(text, Catch::Contains("neighbour_skin = 0.20000000000000001  # [-] default\n"));
-  CHECK_THAT(text, Catch::Contains("courant = 0.29999999999999999  # [-] deck line 27\n"));
+  CHECK_THAT(text, Catch::Contains("end_time = 2e-06  # [s] --set\n"));
+  CHECK_THAT(text, Catch::Contains("neighbour_skin = 0.2  # [-] default\n"));
+  CHECK_THAT(text, Catch::Contains("courant = 0.3  # [-] deck line 27\n"));
   CHECK_THAT(text, Catch::Contains("directory = \"out/cu_al_impact\"  # [-] derived: out/<deck file name>\n"));
   CHECK_THAT(text, Catch::Contains("[[material]]\nname = \"copper\"  # [-] deck line"));
-  CHECK_THAT(text, Catch::Contains("k1 = 140700000000.0  # [Pa] derived: from library\n"));
+  CHECK_THAT(text, Catch::Contains("k1 = 1.407e+11  # [Pa] derived: from library\n"));
   CHECK_THAT(text, Catch::Contains("count = [96, 30]  # [-] deck line"));
   // One line per key, each with its comment (and the section headers, blank lines and the header).
   std::istringstream in(text);
@@ -1020,9 +1020,9 @@ TEST_CASE("deck: the resolved record says unit and origin of every key, in SI", 
 
   SECTION("an edited record says where the new value is") {
     std::string edited = text;
-    const std::string from = "neighbour_skin = 0.20000000000000001  # [-] default";
+    const std::string from = "neighbour_skin = 0.2  # [-] default";
     edited.replace(edited.find(from), from.size(), "neighbour_skin = 0.25  # [-] default");
-    const std::string k1 = "k1 = 140700000000.0  # [Pa] derived: from library";
+    const std::string k1 = "k1 = 1.407e+11  # [Pa] derived: from library";
     edited.replace(edited.find(k1), k1.size(), "k1 = 1.5e11  # [Pa] derived: from library");
     const fs::path file = tmp.write("edited.toml", edited);
     const Deck e = load_deck(file);
@@ -1030,9 +1030,9 @@ TEST_CASE("deck: the resolved record says unit and origin of every key, in SI", 
     const std::string again = resolved_toml(e);
     CHECK_THAT(again, Catch::Contains("neighbour_skin = 0.25  # [-] deck line " +
                                       std::to_string(line_of(edited, "neighbour_skin = 0.25"))));
-    CHECK_THAT(again, Catch::Contains("k1 = 150000000000.0  # [Pa] deck line " +
+    CHECK_THAT(again, Catch::Contains("k1 = 1.5e+11  # [Pa] deck line " +
                                       std::to_string(line_of(edited, "k1 = 1.5e11"))));
-    CHECK_THAT(again, Catch::Contains("k2 = 287100000000.0  # [Pa] derived: from library"));  // untouched
+    CHECK_THAT(again, Catch::Contains("k2 = 2.871e+11  # [Pa] derived: from library"));  // untouched
   }
 }
 

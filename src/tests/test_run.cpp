@@ -255,3 +255,61 @@ TEST_CASE("a run without output writes no snapshot but still the summary", "[run
   CHECK(!fs::exists(*options.out / "small_impact.pvd"));
   CHECK(!fs::exists(*options.out / "small_impact_000000.vtu"));
 }
+
+namespace {
+
+std::string text_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The summary's "end" object as text (totals written with round-trip precision).
+std::string end_totals(const fs::path& summary) {
+  const std::string s = text_of(summary);
+  const auto at = s.find("\"end\"");
+  return at == std::string::npos ? std::string() : s.substr(at, s.find('}', at) - at);
+}
+
+}  // namespace
+
+TEST_CASE("every run writes DIR/resolved.toml, and running it repeats the run bitwise", "[run][resolved]") {
+  // Overrides and defaults of all kinds: a --set, derived defaults (output
+  // interval, h), a unit string in the deck.
+  const auto deck = driver::load_deck(small_impact_deck("volume"), {"numerics.courant=0.25", "viscosity.alpha=1.5"});
+  driver::RunOptions options;
+  options.quiet = true;
+  options.max_steps = 40;
+  options.out = scratch("resolved_first");
+  driver::run_deck(deck, options);
+  const fs::path first = *options.out;
+  REQUIRE(fs::exists(first / "resolved.toml"));
+  const std::string resolved = text_of(first / "resolved.toml");
+  CHECK(resolved.find("courant = 0.25") != std::string::npos);
+  CHECK(resolved.find("--set") != std::string::npos);
+  const std::string summary = text_of(first / "summary.json");
+  CHECK(summary.find("\"resolved\"") != std::string::npos);
+  CHECK(summary.find("\"numerics.courant\"") != std::string::npos);
+
+  const auto again = driver::load_deck(first / "resolved.toml");
+  options.out = scratch("resolved_second");
+  driver::run_deck(again, options);
+  const fs::path second = *options.out;
+  CHECK(end_totals(second / "summary.json") == end_totals(first / "summary.json"));
+  CHECK(!end_totals(first / "summary.json").empty());
+  // every snapshot byte for byte (the series is named after the deck file)
+  std::size_t compared = 0;
+  for (const auto& entry : fs::directory_iterator(first)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".vtu") continue;
+    const fs::path twin = second / ("resolved" + name.substr(name.rfind('_')));
+    INFO(name);
+    REQUIRE(fs::exists(twin));
+    CHECK(text_of(entry.path()) == text_of(twin));
+    ++compared;
+  }
+  CHECK(compared >= 2);
+  // and the resolved record of the resolved deck is the same record
+  CHECK(text_of(second / "resolved.toml") == resolved);
+}
