@@ -1,6 +1,8 @@
 #pragma once
 // Kick–drift–kick leapfrog with a predicted velocity (the scheme of Phantom,
-// Price et al. 2018, eqs. 65–68), applied to x, v, rho, e and h:
+// Price et al. 2018, eqs. 65–68), applied to the particle table's integrated
+// fields (Particles::declare: v, rho, e, h with their rates and half steps;
+// x drifted with v_half):
 //   y_half = y_n + dt/2 dy_n                    (kick, all integrated fields)
 //   x_{n+1} = x_n + dt v_half                   (drift)
 //   y*      = y_half + dt/2 dy_n                (prediction of v, rho, e, h)
@@ -27,27 +29,21 @@ class Leapfrog {
   void step(Particles<Dim>& p, double dt, Evaluate&& evaluate) {
     const std::size_t n = p.real();
     const double half = 0.5 * dt;
+    // One fused loop per kick over the table's integrated fields
+    // (Particles::declare); the walks are unrolled at compile time, so each
+    // particle sees the statements written out by hand, in this order:
+    // every half step, the drift, every prediction.
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      p.v_half[i] = p.v[i] + half * p.dv_dt[i];
-      p.rho_half[i] = p.rho[i] + half * p.drho_dt[i];
-      p.e_half[i] = p.e[i] + half * p.de_dt[i];
-      p.h_half[i] = p.h[i] + half * p.dh_dt[i];
-      p.x[i] += dt * p.v_half[i];
-      p.v[i] = p.v_half[i] + half * p.dv_dt[i];
-      p.rho[i] = p.rho_half[i] + half * p.drho_dt[i];
-      p.e[i] = p.e_half[i] + half * p.de_dt[i];
-      p.h[i] = p.h_half[i] + half * p.dh_dt[i];
+      p.for_each_integrated([&](auto& y, const auto& dy, auto& y_half) { y_half[i] = y[i] + half * dy[i]; });
+      p.for_each_drifted([&](auto& y, const auto& rate) { y[i] += dt * rate[i]; });
+      p.for_each_integrated([&](auto& y, const auto& dy, const auto& y_half) { y[i] = y_half[i] + half * dy[i]; });
     }
     evaluate(p);
     const std::size_t m = p.real();  // as many particles as before, perhaps reordered
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < m; ++i) {
-      p.v[i] = p.v_half[i] + half * p.dv_dt[i];
-      p.rho[i] = p.rho_half[i] + half * p.drho_dt[i];
-      p.e[i] = p.e_half[i] + half * p.de_dt[i];
-      p.h[i] = p.h_half[i] + half * p.dh_dt[i];
-    }
+    for (std::size_t i = 0; i < m; ++i)
+      p.for_each_integrated([&](auto& y, const auto& dy, const auto& y_half) { y[i] = y_half[i] + half * dy[i]; });
   }
 };
 
