@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -82,39 +83,74 @@ Totals<Dim> totals(const Particles<Dim>& p) {
   return t;
 }
 
-/// A particle whose state is not finite (or whose density is not positive),
-/// with the offending field.
+/// A particle whose state is not finite (or whose density or smoothing
+/// length is not positive), with the offending field.
 struct BadParticle {
   std::size_t index;
   std::string field;
   double value;
 };
 
-/// Particle i's first bad field, if any.
+/// The fields the finiteness check walks: every field written to snapshots
+/// and every integrated, derived or history field (not the rates, the
+/// half-step values or the labels that are not written).
+constexpr bool checked_for_finiteness(const FieldInfo& f) {
+  return f.output || f.role == Role::integrated || f.role == Role::derived || f.role == Role::history;
+}
+
+/// Whether one value of a field is bad: a real number (each component of a
+/// vector or tensor) not finite, or not > 0 in a field declared positive.
+/// Integer labels are never bad. The bad component goes to `bad`.
+inline bool bad_value(double x, bool positive, double& bad) {
+  if (std::isfinite(x) && (!positive || x > 0.0)) return false;
+  bad = x;
+  return true;
+}
+template <class T>
+bool bad_value(const T& value, bool positive, double& bad) {
+  if constexpr (std::is_same_v<T, std::int64_t>) {
+    return false;
+  } else {
+    for (int k = 0; k < static_cast<int>(value.size()); ++k)
+      if (bad_value(value.data()[k], positive, bad)) return true;
+    return false;
+  }
+}
+
+/// Particle i's first bad field in the table's order, if any.
 template <int Dim>
 std::optional<BadParticle> bad_field(const Particles<Dim>& p, std::size_t i) {
-  for (int a = 0; a < Dim; ++a) {
-    if (!std::isfinite(p.x[i][a])) return BadParticle{i, "position", p.x[i][a]};
-    if (!std::isfinite(p.v[i][a])) return BadParticle{i, "velocity", p.v[i][a]};
-  }
-  if (!(p.rho[i] > 0.0) || !std::isfinite(p.rho[i])) return BadParticle{i, "density", p.rho[i]};
-  if (!std::isfinite(p.e[i])) return BadParticle{i, "specific_internal_energy", p.e[i]};
-  if (!(p.h[i] > 0.0) || !std::isfinite(p.h[i])) return BadParticle{i, "smoothing_length", p.h[i]};
-  if (!std::isfinite(p.pressure[i])) return BadParticle{i, "pressure", p.pressure[i]};
-  if (!std::isfinite(p.sound_speed[i])) return BadParticle{i, "sound_speed", p.sound_speed[i]};
-  return std::nullopt;
+  std::optional<BadParticle> found;
+  p.for_each_field([&](const FieldInfo& info, const auto& field) {
+    double value = 0.0;
+    if (!found && checked_for_finiteness(info) && bad_value(field[i], info.positive, value))
+      found = BadParticle{i, info.name, value};
+  });
+  return found;
 }
 
 template <int Dim>
 std::optional<BadParticle> find_bad_particle(const Particles<Dim>& p) {
   // The bad particle with the smallest id, found on all threads (min:
   // thread-independent; by id, so the report does not depend on where the
-  // reordering of the table has put the particle).
+  // reordering of the table has put the particle). One parallel region; each
+  // checked field is one loop split statically, the threads going on to the
+  // next field without waiting.
   const std::size_t n = p.real();
   std::int64_t first = std::numeric_limits<std::int64_t>::max();
-#pragma omp parallel for schedule(static) reduction(min : first)
-  for (std::size_t i = 0; i < n; ++i)
-    if (p.id[i] < first && bad_field(p, i)) first = p.id[i];
+#pragma omp parallel reduction(min : first)
+  {
+    p.for_each_field([&](const FieldInfo& info, const auto& field) {
+      if (!checked_for_finiteness(info)) return;
+      const bool positive = info.positive;
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < n; ++i) {
+        double value = 0.0;
+        if (bad_value(field[i], positive, value) && p.id[i] < first) first = p.id[i];
+      }
+    });
+  }
+  if (first == std::numeric_limits<std::int64_t>::max()) return std::nullopt;
   for (std::size_t i = 0; i < n; ++i)
     if (p.id[i] == first) return bad_field(p, i);
   return std::nullopt;
