@@ -45,9 +45,9 @@ void validate(const Frame& f) {
   };
   for (const RealField& r : f.real_fields) {
     check_name(r.name);
-    if (r.components < 1 || r.components > 3)
+    if ((r.components < 1 || r.components > 3) && r.components != 9)
       throw std::invalid_argument("write_vtu: field '" + r.name + "' has " +
-                                  std::to_string(r.components) + " components (1..3 allowed)");
+                                  std::to_string(r.components) + " components (1..3 or 9 allowed)");
     if (f.n > 0 && r.data == nullptr)
       throw std::invalid_argument("write_vtu: field '" + r.name + "' has null data");
   }
@@ -91,12 +91,15 @@ vtkSmartPointer<vtkUnstructuredGrid> build_grid(const Frame& f) {
 
   vtkPointData* pd = grid->GetPointData();
   for (const RealField& r : f.real_fields) {
-    const bool is_vector = r.vector || r.components > 1;
+    const bool is_tensor = r.components == 9;
+    const bool is_vector = !is_tensor && (r.vector || r.components > 1);
     vtkNew<vtkDoubleArray> a;
     a->SetName(r.name.c_str());
-    a->SetNumberOfComponents(is_vector ? 3 : 1);
+    a->SetNumberOfComponents(is_tensor ? 9 : is_vector ? 3 : 1);
     a->SetNumberOfTuples(n);
-    if (is_vector)
+    if (is_tensor)
+      std::copy(r.data, r.data + 9 * n, a->GetPointer(0));
+    else if (is_vector)
       pad_to_3(r.data, r.components, n, a->GetPointer(0));
     else
       std::copy(r.data, r.data + n, a->GetPointer(0));

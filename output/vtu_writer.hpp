@@ -11,7 +11,8 @@ namespace sph::output {
 //  * points: Float64, 3 coordinates each (missing ones 0);
 //  * cells: one VTK_VERTEX per point, cell i = point i;
 //  * point data: each RealField as a Float64 array (vectors padded to 3
-//    components, see frame.hpp), each IntField as an Int64 array;
+//    components, 3x3 tensors as 9, see frame.hpp), each IntField as an
+//    Int64 array;
 //  * field data: "TimeValue" (1 Float64, frame.time) and "CYCLE" (1 Int32,
 //    frame.step), which ParaView uses as the time of the data set.
 // Encoding: inline binary, LZ4-compressed (no appended section: ParaView 5.11
@@ -21,7 +22,7 @@ namespace sph::output {
 // snapshot cost ~9 cycles and the deck's output +18 % of the run (+4 % now).  The file is written
 // atomically (atomic_file.hpp).
 // Throws std::invalid_argument for a malformed frame (dim not 1..3, null data,
-// components not 1..3, empty or repeated array names, step not an int) and
+// components not 1..3 or 9, empty or repeated array names, step not an int) and
 // std::runtime_error naming file if VTK cannot write it.
 void write_vtu(const std::filesystem::path& file, const Frame& frame);
 

@@ -1,6 +1,13 @@
 #pragma once
 // The bridge from the particle table to the output layer: every field the
-// table declares as output becomes a named array of a Frame.
+// table declares (or has added) as output becomes a named array of a Frame:
+// a scalar 1 component, a vector Dim (the writer pads it to 3), a symmetric
+// tensor the full 3x3 matrix, row-major, zero beyond Dim (9 components, which
+// ParaView shows as a tensor), made here and owned by the frame.
+#include <memory>
+#include <type_traits>
+#include <vector>
+
 #include "output/frame.hpp"
 #include "physics/particles.hpp"
 
@@ -8,6 +15,8 @@ namespace sph::driver {
 
 template <int Dim>
 output::Frame frame_of(const physics::Particles<Dim>& p, double time, long step) {
+  using Vec = typename physics::Particles<Dim>::Vec;
+  using Tensor = typename physics::Particles<Dim>::Tensor;
   output::Frame f;
   f.time = time;
   f.step = step;
@@ -25,12 +34,24 @@ output::Frame frame_of(const physics::Particles<Dim>& p, double time, long step)
       f.real_fields.push_back(r);
     } else if constexpr (std::is_same_v<T, std::int64_t>) {
       f.int_fields.push_back(output::IntField{info.name, field.data()});
-    } else {
+    } else if constexpr (std::is_same_v<T, Vec>) {
       output::RealField r;
       r.name = info.name;
       r.components = Dim;
       r.data = field.empty() ? nullptr : field[0].data();
       r.vector = true;
+      f.real_fields.push_back(r);
+    } else {
+      static_assert(std::is_same_v<T, Tensor>, "frame_of: a field type the frame cannot carry");
+      auto full = std::make_shared<std::vector<double>>(9 * f.n, 0.0);
+      for (std::size_t i = 0; i < f.n; ++i)
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b) (*full)[9 * i + 3 * a + b] = field[i](a, b);
+      output::RealField r;
+      r.name = info.name;
+      r.components = 9;
+      r.data = full->data();
+      r.owner = full;
       f.real_fields.push_back(r);
     }
   });

@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -215,6 +216,31 @@ TEST_CASE("1D frame: points and vectors are padded with zeros", "[vtu]") {
   check_real_array(grid, "velocity", 3, 3, [&](vtkIdType i, int c) { return c == 0 ? u[i] : 0.0; });
   check_real_array(grid, "pressure", 1, 3, [&](vtkIdType i, int) { return p[i]; });
   REQUIRE(same_bits(grid->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), 2.5));
+}
+
+TEST_CASE("a 9-component field is written as a 3x3 tensor, as given", "[vtu]") {
+  TempDir dir;
+  const std::vector<double> x{0.0, 1.0, 2.0, 3.0};  // 2 points in 2D
+  std::vector<double> t(18);
+  for (std::size_t k = 0; k < t.size(); ++k) t[k] = 1.0 / (1.0 + k);
+  auto owned = std::make_shared<std::vector<double>>(t);
+  Frame f;
+  f.n = 2;
+  f.dim = 2;
+  f.positions = x.data();
+  RealField stress;
+  stress.name = "stress";
+  stress.components = 9;
+  stress.data = owned->data();
+  stress.owner = owned;
+  f.real_fields.push_back(stress);
+  owned.reset();  // the frame keeps the values alive
+  write_vtu(dir.path / "tensor.vtu", f);
+  auto grid = read_vtu(dir.path / "tensor.vtu");
+  check_real_array(grid, "stress", 9, 2, [&](vtkIdType p, int c) { return t[9 * p + c]; });
+
+  f.real_fields[0].components = 6;
+  REQUIRE_THROWS_AS(write_vtu(dir.path / "six.vtu", f), std::invalid_argument);
 }
 
 TEST_CASE("an empty frame is a valid file with no points", "[vtu]") {
