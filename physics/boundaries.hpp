@@ -23,42 +23,92 @@
 // valid for real-image pairs too.
 #include <cmath>
 #include <cstdint>
+#include <variant>
 #include <vector>
 
 #include "physics/particles.hpp"
 
 namespace sph::physics {
 
+// Each rigid wall type owns its signed distance and its reflection; the
+// boundaries hold the walls as a std::variant, visited once per image (or per
+// wall), never through a virtual call. A new type is a struct like these and
+// one more alternative in Boundaries::Wall (plus its deck keys, src/deck.cpp,
+// and one line in src/setup.hpp: boundaries_from_deck). `name` is the deck's
+// [[boundary]] type; `description` and `dimensions` are for listings.
+
+/// A straight wall (a point in 1D, a line in 2D, a plane in 3D).
+template <int Dim>
+struct PlaneWall {
+  static constexpr const char* name = "wall";
+  static constexpr const char* description = "rigid free-slip straight wall through a point, of any orientation";
+  static constexpr int dimensions[] = {1, 2, 3};
+  using Vec = Eigen::Matrix<double, Dim, 1>;
+
+  Vec point;   ///< a point of the wall
+  Vec normal;  ///< unit normal pointing into the fluid
+
+  /// Signed distance of x, positive inside the fluid.
+  double distance(const Vec& x) const { return (x - point).dot(normal); }
+  /// Mirror x across the wall and reverse the normal component of v.
+  void reflect(Vec& x, Vec& v) const {
+    const double d = (x - point).dot(normal);
+    x -= 2.0 * d * normal;
+    v -= 2.0 * v.dot(normal) * normal;
+  }
+};
+
+/// A circle enclosing the fluid (2D).
+template <int Dim>
+struct CircleWall {
+  static constexpr const char* name = "circle_wall";
+  static constexpr const char* description = "rigid free-slip circular wall, the fluid inside";
+  static constexpr int dimensions[] = {2};
+  using Vec = Eigen::Matrix<double, Dim, 1>;
+
+  Vec centre;
+  double radius;  ///< the fluid is inside
+
+  double distance(const Vec& x) const { return radius - (x - centre).norm(); }
+  /// Mirror x across the circle along its ray (r' = 2R - r), reverse the
+  /// radial component of v.
+  void reflect(Vec& x, Vec& v) const {
+    const Vec r = x - centre;
+    const double len = r.norm();
+    const Vec radial = r / len;
+    x = centre + (2.0 * radius - len) * radial;
+    v -= 2.0 * v.dot(radial) * radial;
+  }
+};
+
+/// A periodic axis: images are the particles near one end shifted by a period.
+struct Periodic {
+  static constexpr const char* name = "periodic";
+  static constexpr const char* description = "periodic axis between a lower and an upper end";
+  static constexpr int dimensions[] = {1, 2, 3};
+
+  int axis;
+  double lower, upper;
+};
+
 template <int Dim>
 struct Boundaries {
   using Vec = typename Particles<Dim>::Vec;
+  using Wall = std::variant<PlaneWall<Dim>, CircleWall<Dim>>;
 
-  struct Plane {
-    Vec point;   ///< a point of the wall
-    Vec normal;  ///< unit normal pointing into the fluid
-  };
-  struct Circle {
-    Vec centre;
-    double radius;  ///< the fluid is inside
-  };
-  struct Periodic {
-    int axis;
-    double lower, upper;
-  };
-
-  std::vector<Plane> planes;
-  std::vector<Circle> circles;
+  std::vector<Wall> walls;       ///< in the deck's order; the images of each candidate follow it
   std::vector<Periodic> periodic;
   Vec gravity = Vec::Zero();  ///< constant body force per unit mass [m/s^2]
 
-  bool has_images() const { return !planes.empty() || !circles.empty() || !periodic.empty(); }
+  bool has_images() const { return !walls.empty() || !periodic.empty(); }
 
-  /// One image: its source and the chain of maps that makes it (at most one
-  /// periodic shift per axis, then at most one wall reflection).
+  /// One image (Spheral's ghost node): its source and the chain of maps that
+  /// makes it (at most one periodic shift per axis, then at most one wall
+  /// reflection).
   struct Image {
     std::uint32_t source;
     std::int8_t shift[3];  ///< -1, 0, +1 periods along each periodic axis (index into `periodic`)
-    std::int16_t wall;     ///< -1 none; [0, planes) plane; [planes, planes + circles) circle
+    std::int16_t wall;     ///< -1 none, else index into `walls`
   };
 
   /// Choose the images of the real particles within `layer` of a boundary and
@@ -97,7 +147,7 @@ struct Boundaries {
     const std::size_t with_copies = candidates.size();
     for (std::size_t c = 0; c < with_copies; ++c) {
       const Vec x = position(p, candidates[c]);
-      for (std::size_t w = 0; w < planes.size() + circles.size(); ++w) {
+      for (std::size_t w = 0; w < walls.size(); ++w) {
         const double d = distance_to_wall(x, w);
         if (d < 0.0 || d >= layer) continue;  // outside the fluid, or far
         Image im = candidates[c];
@@ -118,7 +168,7 @@ struct Boundaries {
       const Image& im = images_[k];
       const std::size_t g = n + k, s = im.source;
       Vec x = position(p, im), v = p.v[s];
-      if (im.wall >= 0) reflect(im.wall, x, v);
+      if (im.wall >= 0) std::visit([&](const auto& wall) { wall.reflect(x, v); }, walls[static_cast<std::size_t>(im.wall)]);
       p.x[g] = x;
       p.v[g] = v;
       p.rho[g] = p.rho[s];
@@ -146,19 +196,26 @@ struct Boundaries {
     for (std::size_t i = 0; i < n; ++i) p.dv_dt[i] += gravity;
   }
 
-  /// A real particle that has crossed a rigid wall in the last step (the
-  /// image force, proportional to grad W, vanishes as a particle nears its own
-  /// image) is put back by specular reflection: position mirrored into the
-  /// fluid, normal velocity reversed. Energy-conserving, and like the images
-  /// it changes only the momentum normal to the wall. Returns how many.
+  /// A real particle that has crossed a rigid wall in the last step
+  /// (Spheral's violation node: the image force, proportional to grad W,
+  /// vanishes as a particle nears its own image) is put back by specular
+  /// reflection: position mirrored into the fluid, normal velocity reversed.
+  /// Energy-conserving, and like the images it changes only the momentum
+  /// normal to the wall. Each wall is visited once; a particle meets the
+  /// walls in their order. Returns how many reflections.
   std::size_t enforce_walls(Particles<Dim>& p) const {
     std::size_t reflected = 0;
-    for (std::size_t i = 0; i < p.real(); ++i)
-      for (std::size_t w = 0; w < planes.size() + circles.size(); ++w)
-        if (distance_to_wall(p.x[i], w) < 0.0) {
-          reflect(w, p.x[i], p.v[i]);
-          ++reflected;
-        }
+    const std::size_t n = p.real();
+    for (const Wall& w : walls)
+      std::visit(
+          [&](const auto& wall) {
+            for (std::size_t i = 0; i < n; ++i)
+              if (wall.distance(p.x[i]) < 0.0) {
+                wall.reflect(p.x[i], p.v[i]);
+                ++reflected;
+              }
+          },
+          w);
     return reflected;
   }
 
@@ -166,9 +223,7 @@ struct Boundaries {
 
   /// Signed distance of x from wall w, positive inside the fluid.
   double distance_to_wall(const Vec& x, std::size_t w) const {
-    if (w < planes.size()) return (x - planes[w].point).dot(planes[w].normal);
-    const Circle& c = circles[w - planes.size()];
-    return c.radius - (x - c.centre).norm();
+    return std::visit([&](const auto& wall) { return wall.distance(x); }, walls[w]);
   }
 
  private:
@@ -178,23 +233,6 @@ struct Boundaries {
     for (std::size_t a = 0; a < periodic.size(); ++a)
       x[periodic[a].axis] += im.shift[a] * (periodic[a].upper - periodic[a].lower);
     return x;
-  }
-
-  /// Mirror x across wall w and reflect the normal component of v.
-  void reflect(std::size_t w, Vec& x, Vec& v) const {
-    if (w < planes.size()) {
-      const Plane& pl = planes[w];
-      const double d = (x - pl.point).dot(pl.normal);
-      x -= 2.0 * d * pl.normal;
-      v -= 2.0 * v.dot(pl.normal) * pl.normal;
-      return;
-    }
-    const Circle& c = circles[w - planes.size()];
-    const Vec r = x - c.centre;
-    const double len = r.norm();
-    const Vec radial = r / len;
-    x = c.centre + (2.0 * c.radius - len) * radial;  // r' = 2R - r along the same ray
-    v -= 2.0 * v.dot(radial) * radial;               // v_r' = -v_r
   }
 
   std::vector<Image> images_;

@@ -1,15 +1,25 @@
 #pragma once
-// Initial particles from the deck's blocks, and the initial perturbation.
+// Initial particles from the deck's blocks, and the initial perturbation; the
+// boundaries from the deck's [[boundary]] entries and the body force.
 #include <cmath>
 #include <stdexcept>
 #include <variant>
 
+#include "physics/boundaries.hpp"
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
 
 namespace sph::driver {
 
 namespace detail {
+
+/// A deck's list of numbers as a Dim-vector (missing components 0).
+template <int Dim>
+typename physics::Particles<Dim>::Vec deck_vector(const std::vector<double>& v) {
+  typename physics::Particles<Dim>::Vec out = physics::Particles<Dim>::Vec::Zero();
+  for (int a = 0; a < Dim && a < static_cast<int>(v.size()); ++a) out[a] = v[a];
+  return out;
+}
 
 /// Density at x of a block: uniform, or hydrostatic for an isothermal
 /// material, rho = density exp(g . (x - reference_point) / c^2), which solves
@@ -88,6 +98,23 @@ physics::Particles<Dim> particles_from_deck(const Deck& deck) {
     }
   }
   return p;
+}
+
+/// The walls (in the deck's order), periodic axes and gravity of the deck.
+/// The deck has checked each entry's keys and dimension (src/deck.cpp).
+template <int Dim>
+physics::Boundaries<Dim> boundaries_from_deck(const Deck& deck) {
+  physics::Boundaries<Dim> boundaries;
+  const auto vec = [](const std::vector<double>& v) { return detail::deck_vector<Dim>(v); };
+  for (const BoundarySpec& b : deck.boundaries) {
+    if (b.type == physics::PlaneWall<Dim>::name)
+      boundaries.walls.push_back(physics::PlaneWall<Dim>{vec(b.point), vec(b.normal)});
+    if (b.type == physics::CircleWall<Dim>::name)
+      boundaries.walls.push_back(physics::CircleWall<Dim>{vec(b.centre), b.radius});
+    if (b.type == physics::Periodic::name) boundaries.periodic.push_back({b.axis, b.lower, b.upper});
+  }
+  boundaries.gravity = vec(deck.gravity);
+  return boundaries;
 }
 
 }  // namespace sph::driver

@@ -45,24 +45,12 @@ Simulation<Dim, Kernel, Form, Symmetrisation>::Simulation(const Deck& deck)
     smoothing_rule_ = physics::SteinmetzMullerSmoothingLength{deck_.target_neighbours, {}};
   if (deck_.smoothing_length_rule == "density")
     smoothing_rule_ = physics::DensitySmoothingLength{deck_.max_smoothing_length_factor, {}, {}};
-  using Vec = typename physics::Particles<Dim>::Vec;
-  auto vec = [](const std::vector<double>& v) {
-    Vec out = Vec::Zero();
-    for (int a = 0; a < Dim && a < static_cast<int>(v.size()); ++a) out[a] = v[a];
-    return out;
-  };
-  for (const BoundarySpec& b : deck_.boundaries) {
-    if (b.type == "wall") boundaries_.planes.push_back({vec(b.point), vec(b.normal)});
-    if (b.type == "circle_wall") boundaries_.circles.push_back({vec(b.centre), b.radius});
-    if (b.type == "periodic") boundaries_.periodic.push_back({b.axis, b.lower, b.upper});
-  }
-  boundaries_.gravity = vec(deck_.gravity);
+  boundaries_ = boundaries_from_deck<Dim>(deck_);
   neighbours_.set_skin(deck_.neighbour_skin * interaction_radius());
   // Images are made for the particles within cutoff + skin of a boundary (and
   // periodic wrapping happens at a rebuild): with boundaries, the list must
   // also be rebuilt once any particle has moved a skin.
-  neighbours_.set_bounded_displacement(!boundaries_.planes.empty() || !boundaries_.circles.empty() ||
-                                       !boundaries_.periodic.empty());
+  neighbours_.set_bounded_displacement(boundaries_.has_images());
   evaluate();
   // A rule that measures the initial state (Steinmetz–Müller's N_s) does so here.
   std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), Kernel::support); }, smoothing_rule_);
