@@ -160,27 +160,33 @@ struct Boundaries {
     update_images(p);
   }
 
-  /// Refresh every image from its source (position, velocity, state).
+  /// Refresh every image from its source: every field the table declares or
+  /// has added (Particles::for_each_field) but the rates and half-step values
+  /// (copied_to_images), then the image's own position and velocity
+  /// (shifted, reflected), its pressure (hydrostatic correction across a
+  /// wall) and its id (-1 - the source's).
   void update_images(Particles<Dim>& p) const {
     const std::size_t n = p.real();
+    const std::size_t count = images_.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < images_.size(); ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
       const Image& im = images_[k];
       const std::size_t g = n + k, s = im.source;
+      p.for_each_declared_field([&](const FieldInfo& info, auto& field) {
+        if (copied_to_images(info.role)) field[g] = field[s];
+      });
       Vec x = position(p, im), v = p.v[s];
       if (im.wall >= 0) std::visit([&](const auto& wall) { wall.reflect(x, v); }, walls[static_cast<std::size_t>(im.wall)]);
       p.x[g] = x;
       p.v[g] = v;
-      p.rho[g] = p.rho[s];
-      p.e[g] = p.e[s];
-      p.h[g] = p.h[s];
-      p.m[g] = p.m[s];
-      p.material[g] = p.material[s];
       p.id[g] = -1 - p.id[s];
-      p.sound_speed[g] = p.sound_speed[s];
-      p.failed[g] = p.failed[s];
       p.pressure[g] = p.pressure[s] + (im.wall >= 0 ? p.rho[s] * gravity.dot(x - p.x[s]) : 0.0);
     }
+    p.for_each_added_field([&](const FieldInfo& info, auto& field) {
+      if (!copied_to_images(info.role)) return;
+#pragma omp parallel for schedule(static)
+      for (std::size_t k = 0; k < count; ++k) field[n + k] = field[images_[k].source];
+    });
   }
 
   void drop_images(Particles<Dim>& p) const {
