@@ -88,9 +88,11 @@ struct Particles {
   ///                                                  (leapfrog: y_half = y + dt/2 dy_dt, ...);
   ///   d.drifted(info, y, rate)                       an integrated field advanced by dt times a
   ///                                                  half-step field (x += dt v_half).
-  /// The order is the order of the snapshot's arrays.
+  /// The order is the order of the snapshot's arrays. Always inlined, so a
+  /// walk inside a per-particle loop (images, leapfrog) is the statements
+  /// written out, not a call per particle.
   template <class D>
-  void declare(D&& d) {
+  [[gnu::always_inline]] void declare(D&& d) {
     d.drifted(FieldInfo{"position", "m", Role::integrated, false}, x, v_half);
     d.integrated(FieldInfo{"velocity", "m/s", Role::integrated, true}, v,
                  FieldInfo{"acceleration", "m/s^2", Role::rate, false}, dv_dt,
@@ -151,7 +153,7 @@ struct Particles {
   /// All at compile time (no lookup, no indirect call), so it can sit inside
   /// a per-particle loop.
   template <class F>
-  void for_each_declared_field(F&& f) {
+  [[gnu::always_inline]] void for_each_declared_field(F&& f) {
     declare(EachField<F>{f});
   }
   /// Visit every added field once: f(info, vector&).
@@ -169,12 +171,12 @@ struct Particles {
   }
   /// Visit every integrated field with its rate and half step: f(y, dy_dt, y_half).
   template <class F>
-  void for_each_integrated(F&& f) {
+  [[gnu::always_inline]] void for_each_integrated(F&& f) {
     declare(EachIntegrated<F>{f});
   }
   /// Visit every drifted field with the half-step field it is advanced by: f(y, rate).
   template <class F>
-  void for_each_drifted(F&& f) {
+  [[gnu::always_inline]] void for_each_drifted(F&& f) {
     declare(EachDrifted<F>{f});
   }
   template <class F>
@@ -249,12 +251,12 @@ struct Particles {
   struct EachField {
     F& f;
     template <class C>
-    void field(const FieldInfo& info, C& column) { f(info, column); }
+    [[gnu::always_inline]] void field(const FieldInfo& info, C& column) { f(info, column); }
     template <class Y, class R>
-    void drifted(const FieldInfo& info, Y& y, R&) { f(info, y); }  // the rate is declared as a field of its own
+    [[gnu::always_inline]] void drifted(const FieldInfo& info, Y& y, R&) { f(info, y); }  // the rate is a field of its own
     template <class Y, class R, class S>
-    void integrated(const FieldInfo& info, Y& y, const FieldInfo& rate_info, R& rate, const FieldInfo& stage_info,
-                    S& stage) {
+    [[gnu::always_inline]] void integrated(const FieldInfo& info, Y& y, const FieldInfo& rate_info, R& rate,
+                                           const FieldInfo& stage_info, S& stage) {
       f(info, y);
       f(rate_info, rate);
       f(stage_info, stage);
