@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "physics/boundaries.hpp"
 #include "physics/density.hpp"
 #include "physics/eos.hpp"
 #include "physics/kernel.hpp"
@@ -12,19 +13,6 @@
 namespace sph::driver {
 
 namespace {
-
-// Boundary types (boundary.type).
-struct WallBoundary {
-  static constexpr physics::Choice choice{"wall", "rigid free-slip straight wall (line/plane of any orientation)"};
-};
-struct CircleWallBoundary {
-  static constexpr physics::Choice choice{"circle_wall", "rigid free-slip circular wall, the fluid inside",
-                                          physics::dimensions(2)};
-};
-struct PeriodicBoundary {
-  static constexpr physics::Choice choice{"periodic", "periodic axis between lower and upper"};
-};
-using BoundaryTypes = physics::TypeList<WallBoundary, CircleWallBoundary, PeriodicBoundary>;
 
 std::string dims_text(unsigned dims) {
   std::string out;
@@ -92,7 +80,11 @@ const ChoiceFamily& density_modes() {
   return f;
 }
 const ChoiceFamily& boundary_types() {
-  static const ChoiceFamily f{"boundary.type", choices_of<BoundaryTypes>()};
+  static const ChoiceFamily f{"boundary.type", [] {
+                                auto walls = choices_of<physics::Boundaries<3>::Wall>();  // the walls, then periodic
+                                walls.push_back(physics::Periodic::choice);
+                                return walls;
+                              }()};
   return f;
 }
 const ChoiceFamily& block_shapes() {

@@ -1,9 +1,11 @@
 #pragma once
-// Initial particles from the deck's blocks, and the initial perturbation.
+// Initial particles from the deck's blocks, and the initial perturbation; the
+// boundaries from the deck's [[boundary]] entries and the body force.
 #include <cmath>
 #include <stdexcept>
 #include <variant>
 
+#include "physics/boundaries.hpp"
 #include "physics/choice.hpp"
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
@@ -29,6 +31,14 @@ struct RayleighTaylorPerturbation {
 using Perturbations = physics::TypeList<RayleighTaylorPerturbation>;
 
 namespace detail {
+
+/// A deck's list of numbers as a Dim-vector (missing components 0).
+template <int Dim>
+typename physics::Particles<Dim>::Vec deck_vector(const std::vector<double>& v) {
+  typename physics::Particles<Dim>::Vec out = physics::Particles<Dim>::Vec::Zero();
+  for (int a = 0; a < Dim && a < static_cast<int>(v.size()); ++a) out[a] = v[a];
+  return out;
+}
 
 /// Density at x of a block: uniform, or hydrostatic for an isothermal
 /// material, rho = density exp(g . (x - reference_point) / c^2), which solves
@@ -107,6 +117,27 @@ physics::Particles<Dim> particles_from_deck(const Deck& deck) {
     }
   }
   return p;
+}
+
+/// The walls (in the deck's order), periodic axes and gravity of the deck.
+/// The deck has checked each entry's keys and dimension (src/deck.cpp).
+template <int Dim>
+physics::Boundaries<Dim> boundaries_from_deck(const Deck& deck) {
+  physics::Boundaries<Dim> boundaries;
+  const auto vec = [](const std::vector<double>& v) { return detail::deck_vector<Dim>(v); };
+  for (const BoundarySpec& b : deck.boundaries) {
+    if (b.type == physics::Periodic::choice.name) {
+      boundaries.periodic.push_back({b.axis, b.lower, b.upper});
+      continue;
+    }
+    const physics::WallParameters<Dim> wall{vec(b.point), vec(b.normal), vec(b.centre), b.radius};
+    const bool known = physics::dispatch_choice<typename physics::Boundaries<Dim>::Wall>(b.type, [&](auto* tag) {
+      boundaries.walls.push_back(std::remove_pointer_t<decltype(tag)>::make(wall));
+    });
+    if (!known) throw std::logic_error("boundary type '" + b.type + "' is not registered (the deck should have refused it)");
+  }
+  boundaries.gravity = vec(deck.gravity);
+  return boundaries;
 }
 
 }  // namespace sph::driver
