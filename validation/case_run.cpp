@@ -13,10 +13,10 @@ std::optional<ReportSetup> report_setup(int argc, char** argv, const std::string
                                         const std::string& default_deck, const std::string& default_out,
                                         int& exit_code, const std::vector<ReportFlag>& flags) {
   CLI::App app{description};
-  std::string deck_file = std::string(SPH_SOURCE_DIR "/cases/") + default_deck, out = default_out;
+  std::string deck_file = default_deck, out = default_out;
   int threads = 2;
   std::vector<std::string> overrides;
-  app.add_option("deck", deck_file, "deck (default cases/" + default_deck + ")");
+  app.add_option("deck", deck_file, "deck (default " + default_deck + ")");
   app.add_option("--out,-o", out, "report folder (default " + default_out + ")");
   app.add_option("--threads,-t", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_option("--set,-s", overrides, "override deck values")->take_all();

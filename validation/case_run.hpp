@@ -46,7 +46,8 @@ struct ReportFlag {
   bool* value;
 };
 
-/// Parse argv; on --help or a bad command line returns the exit code to
+/// `default_deck` is a path (a report passes SPH_CASE_DIR "/<deck>.toml", the
+/// case folder's link to cases/). Parse argv; on --help or a bad command line returns the exit code to
 /// leave main with in `exit_code` and no setup.
 std::optional<ReportSetup> report_setup(int argc, char** argv, const std::string& description,
                                         const std::string& default_deck, const std::string& default_out,

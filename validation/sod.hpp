@@ -32,20 +32,6 @@ struct SodRun {
 /// from the blocks, the diaphragm at the right block's lower edge.
 ExactRiemann riemann_problem_of(const driver::Deck& deck);
 
-/// One of the paper's shock-tube runs (Fig. 1): a deck in cases/ and overrides.
-struct SodVariant {
-  std::string name;   ///< file stem
-  std::string label;  ///< legend and table row
-  std::string deck;   ///< file name in cases/
-  std::vector<std::string> overrides;
-  bool in_paper;      ///< one of the paper's four runs (else a sensitivity run)
-};
-
-/// The paper's four runs - constant h, Benz, Steinmetz–Müller (400 equally
-/// spaced particles) and constant h with 356 + 44 equal masses - and one
-/// sensitivity run (equal masses with h = 2 dx per block).
-std::vector<SodVariant> paper_sod_variants();
-
 /// Shock and contact widths of a profile sorted by x (transition_width.hpp):
 /// the shock from 0.05 ahead of the exact shock back to the exact contact,
 /// the contact from the middle of the shocked plateau back to the fan's tail.

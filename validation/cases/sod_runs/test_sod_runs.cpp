@@ -9,6 +9,7 @@
 
 #include "src/deck.hpp"
 #include "validation/sod.hpp"
+#include "validation/cases/sod_runs/sod_runs.hpp"
 
 using namespace sph;
 
@@ -23,7 +24,7 @@ const std::map<std::string, Measured>& runs() {
   static const std::map<std::string, Measured> all = [] {
     std::map<std::string, Measured> m;
     for (const auto& v : validation::paper_sod_variants()) {
-      const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/" + v.deck, v.overrides);
+      const auto deck = driver::load_deck(SPH_CASE_DIR "/" + v.deck, v.overrides);
       driver::RunOptions options;
       options.quiet = true;
       options.no_output = true;

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "validation/sod.hpp"
+#include "validation/cases/sod_runs/sod_runs.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"The paper's four Sod shock-tube runs (Fig. 1): widths and errors against the exact solution"};
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads,-t", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   namespace fs = std::filesystem;
-  const std::string cases = SPH_SOURCE_DIR "/cases/";
+  const std::string cases = SPH_CASE_DIR "/";
   const auto variants = sph::validation::paper_sod_variants();
   try {
     fs::create_directories(out);

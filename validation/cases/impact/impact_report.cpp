@@ -1,5 +1,5 @@
 // impact_report: a hypervelocity impact deck (Buruchenko 2002 §1.5-1.8) run
-// and its debris cloud measured (validation/impact_case.hpp): cloud length
+// and its debris cloud measured (validation/cases/impact/impact_case.hpp): cloud length
 // from the plate's rear face (extreme particle and cone vertex), front
 // velocity, width, hole in the plate, cycles and conservation, beside the
 // experiment and the paper where they exist (T4-1554, Tables 2-4), and PNG
@@ -18,7 +18,7 @@
 #include <string>
 
 #include "validation/case_run.hpp"
-#include "validation/impact_case.hpp"
+#include "validation/cases/impact/impact_case.hpp"
 
 namespace {
 
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     bool tension_study = false;
     const auto setup = report_setup(argc, argv, "Hypervelocity impact: debris cloud against experiment and paper",
-                                    "cu_al_impact.toml", "reports/cu_al_impact", exit_code,
+                                    SPH_CASE_DIR "/cu_al_impact.toml", "reports/cu_al_impact", exit_code,
                                     {{"tension-study", "also run hydro-only and spall-only, to the last time", &tension_study}});
     if (!setup) return exit_code;
     const auto& deck = setup->deck;
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
       md << " " << m.name << " " << (m.spall.active() ? num(m.spall.minimum_pressure / 1e9, "%.3g") + " GPa" : "none");
     std::snprintf(buf, sizeof buf,
                   ".\n\nPlate rear face at axial %.4g mm, thickness %.4g mm; impact speed %.4g km/s.\n\n"
-                  "Definitions (validation/impact_case.hpp): debris = particles beyond the plate's rear face; "
+                  "Definitions (validation/cases/impact/impact_case.hpp): debris = particles beyond the plate's rear face; "
                   "length = front - rear face, the front being the farthest debris particle (extreme) or the "
                   "farthest with >= 3 debris neighbours within 2h (cone vertex, ignoring isolated particles); "
                   "front velocity = axial velocity of the extreme particle, and mass-weighted over 2h behind the "

@@ -1,4 +1,4 @@
-#include "validation/impact_case.hpp"
+#include "validation/cases/impact/impact_case.hpp"
 
 #include <omp.h>
 

@@ -1,4 +1,4 @@
-#include "validation/explosion_case.hpp"
+#include "validation/cases/explosion/explosion_case.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,14 +11,14 @@
 #include <iostream>
 
 #include "validation/case_run.hpp"
-#include "validation/explosion_case.hpp"
+#include "validation/cases/explosion/explosion_case.hpp"
 
 int main(int argc, char** argv) {
   using namespace sph::validation;
   try {
     namespace fs = std::filesystem;
     int exit_code = 0;
-    const auto setup = report_setup(argc, argv, "Explosion in a gas disk against the cylindrical Sedov-Taylor solution", "explosion.toml", "reports/explosion", exit_code);
+    const auto setup = report_setup(argc, argv, "Explosion in a gas disk against the cylindrical Sedov-Taylor solution", SPH_CASE_DIR "/explosion.toml", "reports/explosion", exit_code);
     if (!setup) return exit_code;
     const auto& deck = setup->deck;
     const std::string out = setup->out.string();

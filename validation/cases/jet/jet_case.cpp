@@ -1,4 +1,4 @@
-#include "validation/jet_case.hpp"
+#include "validation/cases/jet/jet_case.hpp"
 
 #include <algorithm>
 #include <cmath>

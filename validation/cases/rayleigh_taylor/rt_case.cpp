@@ -1,4 +1,4 @@
-#include "validation/rt_case.hpp"
+#include "validation/cases/rayleigh_taylor/rt_case.hpp"
 
 #include <algorithm>
 #include <cmath>

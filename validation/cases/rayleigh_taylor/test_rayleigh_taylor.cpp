@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "src/deck.hpp"
-#include "validation/rt_case.hpp"
+#include "validation/cases/rayleigh_taylor/rt_case.hpp"
 
 using namespace sph;
 
@@ -22,7 +22,7 @@ std::vector<std::string> reduced(std::vector<std::string> extra) {
 }  // namespace
 
 TEST_CASE("Rayleigh-Taylor, reduced: the unperturbed layers stay in hydrostatic rest", "[validation][rt]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml",
+  const auto deck = driver::load_deck(SPH_CASE_DIR "/rayleigh_taylor.toml",
                                       reduced({"perturbation.u0=0", "perturbation.v0=0", "numerics.end_time=0.2"}));
   const auto h = validation::measure_rt(deck, 0.05, {}, {});
   REQUIRE(h.samples.size() == 5);
@@ -39,7 +39,7 @@ TEST_CASE("Rayleigh-Taylor, reduced: the unperturbed layers stay in hydrostatic 
 }
 
 TEST_CASE("Rayleigh-Taylor, reduced: linear growth rate against sqrt(A k g)", "[validation][rt]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml", reduced({"numerics.end_time=0.3"}));
+  const auto deck = driver::load_deck(SPH_CASE_DIR "/rayleigh_taylor.toml", reduced({"numerics.end_time=0.3"}));
   const auto h = validation::measure_rt(deck, 0.01, {}, {});
   CHECK(h.sigma_theory == Approx(std::sqrt(9.0 / 11.0 * 2.0 * M_PI * 100.0)));
   REQUIRE(h.fitted);

@@ -9,7 +9,7 @@
 #include <iostream>
 
 #include "validation/case_run.hpp"
-#include "validation/rt_case.hpp"
+#include "validation/cases/rayleigh_taylor/rt_case.hpp"
 
 int main(int argc, char** argv) {
   using namespace sph::validation;
@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     namespace fs = std::filesystem;
     int exit_code = 0;
     const auto setup = report_setup(argc, argv, "Rayleigh-Taylor instability against linear theory",
-                                    "rayleigh_taylor.toml", "reports/rayleigh_taylor", exit_code);
+                                    SPH_CASE_DIR "/rayleigh_taylor.toml", "reports/rayleigh_taylor", exit_code);
     if (!setup) return exit_code;
     const auto& deck = setup->deck;
     const fs::path out = setup->out;

@@ -23,7 +23,7 @@ double median_in(const validation::SodRun& r, const std::vector<double>& f, doub
 }  // namespace
 
 TEST_CASE("Sod shock tube (cases/sod.toml) matches the exact Riemann solution", "[validation][sod]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/sod.toml");
+  const auto deck = driver::load_deck(SPH_CASE_DIR "/sod.toml");
   driver::RunOptions options;
   options.no_output = true;
   options.quiet = true;

@@ -20,7 +20,7 @@
 
 #include "src/run.hpp"
 #include "validation/case_run.hpp"
-#include "validation/jet_case.hpp"
+#include "validation/cases/jet/jet_case.hpp"
 
 
 int main(int argc, char** argv) {
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   try {
     namespace fs = std::filesystem;
     int exit_code = 0;
-    const auto setup = report_setup(argc, argv, "Cumulative jet report (Buruchenko 2002 Figs. 3-4)", "jet.toml", "reports/jet", exit_code);
+    const auto setup = report_setup(argc, argv, "Cumulative jet report (Buruchenko 2002 Figs. 3-4)", SPH_CASE_DIR "/jet.toml", "reports/jet", exit_code);
     if (!setup) return exit_code;
     const auto& deck = setup->deck;
     const std::string out = setup->out.string();

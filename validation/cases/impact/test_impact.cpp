@@ -7,12 +7,12 @@
 #include <cmath>
 
 #include "src/deck.hpp"
-#include "validation/impact_case.hpp"
+#include "validation/cases/impact/impact_case.hpp"
 
 using namespace sph;
 
 TEST_CASE("impact geometry from the zinc deck: rod, plate faces, lateral extent and plate ids", "[validation][impact]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/zn_rod_plate.toml");
+  const auto deck = driver::load_deck(SPH_CASE_DIR "/zn_rod_plate.toml");
   const auto g = validation::impact_geometry(deck);
   CHECK(g.projectile_block == 0);
   CHECK(g.plate_block == 1);
@@ -29,7 +29,7 @@ TEST_CASE("impact geometry from the zinc deck: rod, plate faces, lateral extent 
   CHECK(g.plate_id_end == 40 * 146 + 414 * 10);
   CHECK(g.plate_spacing == Approx(40e-3 / 414));
 
-  const auto fine = validation::impact_geometry(driver::load_deck(SPH_SOURCE_DIR "/cases/zn_rod_plate_fine.toml"));
+  const auto fine = validation::impact_geometry(driver::load_deck(SPH_CASE_DIR "/zn_rod_plate_fine.toml"));
   CHECK(fine.plate_id_end == 56 * 204 + 580 * 14);  // 19 544 (the paper's text says 19 554)
 }
 
@@ -74,7 +74,7 @@ void check_coarse_impact(const driver::Deck& deck, double t_end, double projecti
 
 TEST_CASE("coarse zinc rod on zinc plate (2 495 particles, 3 us): conservation and the cloud measurements",
           "[validation][impact]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/zn_rod_plate.toml",
+  const auto deck = driver::load_deck(SPH_CASE_DIR "/zn_rod_plate.toml",
                                       {"block.0.count=[20,73]", "block.1.count=[207,5]", "numerics.end_time=3us"});
   check_coarse_impact(deck, 3e-6, 3.98e-3);
 }
@@ -82,7 +82,7 @@ TEST_CASE("coarse zinc rod on zinc plate (2 495 particles, 3 us): conservation a
 TEST_CASE("coarse copper disk on aluminium plate (4 068 particles, 2 us): conservation and the cloud measurements",
           "[validation][impact]") {
   const auto deck = driver::load_deck(
-      SPH_SOURCE_DIR "/cases/cu_al_impact.toml",
+      SPH_CASE_DIR "/cu_al_impact.toml",
       {"block.0.count=[48,15]", "block.0.spacing=0.23mm", "block.0.smoothing_length=0.46mm", "block.1.count=[279,12]",
        "block.1.spacing=0.23mm", "block.1.smoothing_length=0.46mm", "numerics.end_time=2us"});
   check_coarse_impact(deck, 2e-6, 48 * 0.23e-3);

@@ -1,7 +1,7 @@
 // sod_validation: run a shock-tube deck, print the L1 errors against the exact
 // Riemann solution over [0, 1], write the profiles as CSV and plot them
 // against the exact solution (the paper's Fig. 1) as a PNG.
-//   sod_validation [DECK=cases/sod.toml] [--out DIR] [--threads N] [--set k=v ...]
+//   sod_validation [DECK=validation/cases/sod/sod.toml, a link to cases/sod.toml] [--out DIR] [--threads N] [--set k=v ...]
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -12,10 +12,10 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Sod shock tube validation: L1 errors against the exact solution and a PNG of Fig. 1"};
-  std::string deck_file = "cases/sod.toml", out = "reports/sod";
+  std::string deck_file = SPH_CASE_DIR "/sod.toml", out = "reports/sod";
   std::vector<std::string> overrides;
   int threads = 2;
-  app.add_option("deck", deck_file, "shock-tube deck (default cases/sod.toml)");
+  app.add_option("deck", deck_file, "shock-tube deck (default " + deck_file + ")");
   app.add_option("--out,-o", out, "report folder (default reports/sod)");
   app.add_option("--threads,-t", threads, "OpenMP threads")->check(CLI::PositiveNumber);
   app.add_option("--set,-s", overrides, "override deck values")->take_all();
