@@ -17,10 +17,19 @@ add_library(sph_validation STATIC
 target_compile_features(sph_validation PUBLIC cxx_std_17)
 target_include_directories(sph_validation PUBLIC ${PROJECT_SOURCE_DIR})
 
+# The reports' tools: Markdown tables and number formats (table), the cases'
+# reference files (reference), plot scripts run with an argument vector and no
+# shell (plot, under the Python that has matplotlib).
+add_library(sph_report STATIC table.cpp reference.cpp plot.cpp)
+target_include_directories(sph_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sph_report PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(sph_report PRIVATE SPH_PYTHON="/usr/bin/python3"
+                                              SPH_PLOT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
 # What several cases share on top of the driver: the reports' command line and
 # plotting (case_run), the Sod runs (sod: the sod and sod_runs cases).
 add_library(sph_cases STATIC case_run.cpp sod.cpp)
-target_link_libraries(sph_cases PUBLIC sph_validation sph_driver PRIVATE CLI11::CLI11)
+target_link_libraries(sph_cases PUBLIC sph_validation sph_report sph_driver PRIVATE CLI11::CLI11)
 target_compile_definitions(sph_cases PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(BUILD_TESTING)
@@ -34,8 +43,10 @@ if(BUILD_TESTING)
     tests/test_measures.cpp
     tests/test_cloud_measure.cpp
     tests/test_transition_width.cpp
+    tests/test_report_tools.cpp
   )
-  target_link_libraries(test_validation PRIVATE sph_validation sph_catch_main)
+  target_link_libraries(test_validation PRIVATE sph_validation sph_report sph_catch_main)
+  target_compile_definitions(test_validation PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_validation PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS "validation")
 endif()
 

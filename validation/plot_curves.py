@@ -15,6 +15,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def literal(text):
+    """A title as given (e.g. a deck's): '$' is a dollar, not mathtext."""
+    return text.replace("$", r"\$")
+
+
 def column(path, name):
     try:
         with open(path, newline="") as handle:
@@ -46,7 +51,7 @@ def main():
         ax.plot(column(path, xcol), column(path, ycol), style, label=label, **kwargs)
     if args.logy:
         ax.set_yscale("log")
-    ax.set_title(args.title)
+    ax.set_title(literal(args.title))
     ax.set_xlabel(args.xlabel)
     ax.set_ylabel(args.ylabel)
     ax.grid(alpha=0.3)

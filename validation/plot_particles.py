@@ -14,6 +14,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def literal(text):
+    """A title as given (e.g. a deck's): '$' is a dollar, not mathtext."""
+    return text.replace("$", r"\$")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("input")
@@ -50,7 +55,7 @@ def main():
     unit = " [%s]" % args.unit if args.unit else ""
     ax.set_xlabel("x" + unit)
     ax.set_ylabel("y" + unit)
-    ax.set_title(args.title)
+    ax.set_title(literal(args.title))
     fig.savefig(args.output, dpi=130)
 
 

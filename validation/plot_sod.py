@@ -29,6 +29,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (backend must be chosen first)
 
+
+def literal(text):
+    """A title as given (e.g. a deck's): '$' is a dollar, not mathtext."""
+    return text.replace("$", r"\$")
+
 PANELS = (("u", "velocity $u$", "(a)"),
           ("p", "pressure $P$", "(b)"),
           ("rho", "density $\\rho$", "(c)"))
@@ -151,7 +156,7 @@ def main(argv):
         ax.grid(alpha=0.3)
     axes[0].legend(loc="best", fontsize="small")
 
-    title = args.title
+    title = literal(args.title)
     if args.time is not None:
         title += ", $t = %g$" % args.time
     fig.suptitle(title)
