@@ -26,11 +26,10 @@ target_link_libraries(sph_report PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(sph_report PRIVATE SPH_PYTHON="/usr/bin/python3"
                                               SPH_PLOT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# What several cases share on top of the driver: the reports' command line and
-# plotting (case_run), the Sod runs (sod: the sod and sod_runs cases).
+# What several cases share on top of the driver: the reports' command line
+# (case_run), the Sod runs (sod: the sod and sod_runs cases).
 add_library(sph_cases STATIC case_run.cpp sod.cpp)
 target_link_libraries(sph_cases PUBLIC sph_validation sph_report sph_driver PRIVATE CLI11::CLI11)
-target_compile_definitions(sph_cases PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(BUILD_TESTING)
   # Catch2's main, compiled once for every test executable here
@@ -47,7 +46,7 @@ if(BUILD_TESTING)
   )
   target_link_libraries(test_validation PRIVATE sph_validation sph_report sph_catch_main)
   target_compile_definitions(test_validation PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(test_validation PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS "validation")
+  catch_discover_tests(test_validation PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS validation)
 endif()
 
 include(cmake/sph_validation_case.cmake)

@@ -1,6 +1,6 @@
 #pragma once
 // Shared plumbing of the 2D case reports: the real particles as plain arrays,
-// and the command line every report takes.
+// and the command line every report takes (plots: validation/plot.hpp).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -8,6 +8,8 @@
 
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
+#include "validation/plot.hpp"
+#include "validation/reference.hpp"
 
 namespace sph::validation {
 
@@ -33,11 +35,13 @@ inline Arrays2D arrays_of(const physics::Particles<2>& p) {
 }
 
 /// The command line every case report takes:
-///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...]
-/// It loads the deck, sets the thread count and creates DIR.
+///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...] [--reference FILE]
+/// It loads the deck and the case's reference numbers, sets the thread count
+/// and creates DIR.
 struct ReportSetup {
   driver::Deck deck;
   std::filesystem::path out;
+  Reference reference;  ///< the case's reference.toml
 };
 
 /// A report's own on/off switch, e.g. --tension-study.
@@ -46,14 +50,19 @@ struct ReportFlag {
   bool* value;
 };
 
-/// `default_deck` is a path (a report passes SPH_CASE_DIR "/<deck>.toml", the
-/// case folder's link to cases/). Parse argv; on --help or a bad command line returns the exit code to
-/// leave main with in `exit_code` and no setup.
-std::optional<ReportSetup> report_setup(int argc, char** argv, const std::string& description,
-                                        const std::string& default_deck, const std::string& default_out,
-                                        int& exit_code, const std::vector<ReportFlag>& flags = {});
+/// What a report's command line defaults to. A report passes
+/// SPH_CASE_DIR "/<deck>.toml" (the case folder's link to cases/) and
+/// SPH_CASE_REFERENCE, which its sph_validation_case() defines.
+struct ReportDefaults {
+  std::string description;
+  std::string deck;
+  std::string out;        ///< e.g. "reports/jet"
+  std::string reference;  ///< the case's reference.toml
+  std::vector<ReportFlag> flags = {};
+};
 
-/// Run a plotting script under Debian's python (python3-matplotlib); throws on failure.
-void run_plot(const std::string& script, const std::string& arguments);
+/// Parse argv; on --help or a bad command line returns the exit code to
+/// leave main with in `exit_code` and no setup.
+std::optional<ReportSetup> report_setup(int argc, char** argv, const ReportDefaults& defaults, int& exit_code);
 
 }  // namespace sph::validation

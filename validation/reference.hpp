@@ -15,8 +15,9 @@
 //
 //   [jet_velocity.peak]                 # a quantity (dotted names group them)
 //   description = "..."                 # optional
-//   paper     = { value = 6580.0, unit = "m/s", source = "Buruchenko 2002 §1.3, Fig. 4" }
-//   tolerance = { value = 0.08, unit = "1", source = "why this bound", note = "..." }
+//   paper     = { value = <number>, unit = "m/s", source = "Buruchenko 2002 §1.3: '...'" }
+//   measured  = { value = <number>, unit = "m/s", source = "this code, <deck>, <date>" }
+//   tolerance = { value = <number>, unit = "1", source = "test_jet: why this bound", note = "..." }
 //
 // A quantity holds entries; an entry is an inline table with
 //  - exactly one of `value` (a number), `range` ([lo, hi], lo <= hi) or

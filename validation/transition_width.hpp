@@ -6,7 +6,8 @@
 // profile, linearly interpolated between neighbouring particles, has passed
 // f_from + 0.1 (f_to - f_from) and f_from + 0.9 (f_to - f_from). The width is
 // |x90 - x10|; `particles` counts the particles with x in [x10, x90] - the
-// number the paper quotes as "smeared within 6-8 particles".
+// kind of number the paper quotes for its shock and contact widths
+// (validation/cases/sod_runs/reference.toml).
 #include <cstddef>
 #include <vector>
 

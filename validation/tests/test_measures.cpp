@@ -137,26 +137,8 @@ TEST_CASE("profile_l1 averages |rho - exact| over populated bins in the window",
 
 // -------------------------------------------------------------------- jet ----
 
-TEST_CASE("BMPT steady jet for U = 4 km/s, beta = 72 degrees", "[validation][jet]") {
-  const BmptJet b = bmpt_theory(4000.0, 72.0 * kPi / 180.0);
-  CHECK(b.V_jet == Approx(5505.5).epsilon(1e-4));
-  CHECK(b.V_slug == Approx(2906).epsilon(1e-3));
-  CHECK(b.V_c == Approx(4206).epsilon(1e-3));
-  CHECK(b.V1 == Approx(1300).epsilon(1e-3));
-  CHECK(b.jet_mass_fraction == Approx(0.3455).epsilon(1e-3));
-  // identities of the steady theory
-  CHECK(b.V_jet - b.V_c == Approx(b.V1));
-  CHECK(b.V_c - b.V_slug == Approx(b.V1));
-  // a right-angle collision: no inflow along the wall, an even split
-  const BmptJet r = bmpt_theory(1.0, kPi / 2);
-  CHECK(r.V_c == Approx(1.0));
-  CHECK(r.V1 == Approx(0.0).margin(1e-15));
-  CHECK(r.V_jet == Approx(1.0));
-  CHECK(r.V_slug == Approx(1.0));
-  CHECK(r.jet_mass_fraction == Approx(0.5));
-  CHECK_THROWS_AS(bmpt_theory(1.0, 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(bmpt_theory(1.0, kPi), std::invalid_argument);
-}
+// The steady BMPT theory for the paper's jet is tested with the case's reference
+// numbers: validation/cases/jet/test_jet.cpp.
 
 TEST_CASE("jet particles move along the wall faster than the collision point", "[validation][jet]") {
   const double U = 4000, beta = 72.0 * kPi / 180.0;

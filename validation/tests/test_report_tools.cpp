@@ -51,10 +51,11 @@ TEST_CASE("number formats are printf's, with an optional placeholder for no valu
   CHECK(fixed(std::nan(""), 2) == "nan");
   CHECK(fixed(std::nan(""), 2, "-") == "-");
   CHECK(general(HUGE_VAL, 3, "-") == "-");
-  CHECK(percent_change(6788.0, 6580.0) == "+3.2 %");
-  CHECK(percent_change(5317.0, 5505.5) == "-3.4 %");
+  CHECK(percent_change(1234.0, 1000.0) == "+23.4 %");
+  CHECK(percent_change(966.0, 1000.0) == "-3.4 %");
   CHECK(percent_change(std::nan(""), 1.0).empty());
-  CHECK(range_text(6, 8) == "6-8");
+  CHECK(range_text(3, 5) == "3-5");
+  CHECK(range_text(0.5, 12) == "0.5-12");
   CHECK(format("%s: %ld cycles", "jet", 852L) == "jet: 852 cycles");
   const std::string long_title(5000, 'x');  // longer than any of the old fixed buffers
   CHECK(format("# %s\n", long_title.c_str()).size() == 5003);
@@ -81,26 +82,26 @@ TEST_CASE("a reference file gives each number in the unit it states, with its so
   const auto r = Reference::parse(kMinimal + R"(decks = ["x.toml"]
 [speed]
 description = "a speed"
-paper = { value = 6580, unit = "m/s", source = "somewhere, p. 3" }
+paper = { value = 1234, unit = "m/s", source = "somewhere, p. 3" }
 tolerance = { value = 0.08, unit = "1", source = "why", note = "n" }
 [group.width]
 paper = { range = [6, 8], unit = "particles", source = "s" }
 [group.series]
-experiment = { values = [nan, 5.38, 5.01], unit = "km/s", source = "Table 2" }
+experiment = { values = [nan, 2.5, 7.25], unit = "km/s", source = "Table 9" }
 )",
                                   "inline.toml");
   CHECK(r.case_name() == "x");
   CHECK(r.title() == "X");
   CHECK(r.decks() == std::vector<std::string>{"x.toml"});
   CHECK(r.quantities() == std::vector<std::string>{"speed", "group.width", "group.series"});
-  CHECK(r.value("speed", "paper", "m/s") == 6580.0);
+  CHECK(r.value("speed", "paper", "m/s") == 1234.0);
   CHECK(r.source("speed", "paper") == "somewhere, p. 3");
   CHECK(r.entry("speed", "tolerance").note == "n");
   CHECK(r.range("group.width", "paper", "particles") == std::pair<double, double>(6, 8));
   const auto& v = r.series("group.series", "experiment", "km/s");
   REQUIRE(v.size() == 3);
   CHECK(std::isnan(v[0]));
-  CHECK(v[2] == 5.01);
+  CHECK(v[2] == 7.25);
   CHECK(r.has("speed", "paper"));
   CHECK_FALSE(r.has("speed", "experiment"));
   // no conversion: the unit asked for must be the one written
@@ -111,9 +112,10 @@ experiment = { values = [nan, 5.38, 5.01], unit = "km/s", source = "Table 2" }
 }
 
 TEST_CASE("numbers read from a reference file are the doubles the same text gives in C++", "[validation][reference]") {
-  // the reports advance runs to reference times: they must be bit for bit the old literals
-  for (const char* text : {"0.202e-3", "1.623e-3", "3.255e-3", "0.4e-3", "0.6e-3", "1.4e-3", "22.673305843218984",
-                           "97.265", "5.505", "0.1", "1e-14"}) {
+  // the reports advance runs to times read from the files: they must be the
+  // doubles the literals they replaced were, bit for bit
+  for (const char* text : {"0.303e-3", "2.718e-3", "0.7e-3", "1.1e-3", "3.141592653589793", "12.345", "98.765",
+                           "0.1", "1e-14", "6.02214076e23"}) {
     INFO(text);
     const auto r = Reference::parse(kMinimal + "[q]\na = { value = " + text + ", unit = \"1\", source = \"s\" }\n", "t");
     CHECK(r.value("q", "a", "1") == std::strtod(text, nullptr));

@@ -1,33 +1,32 @@
-// A reduced version of the explosion in a gas disk with bounds from the
-// measurements recorded here; the full-resolution figures are in the report.
+// A reduced version of the explosion in a gas disk against Sedov-Taylor, with
+// the bounds and recorded values of validation/cases/explosion/reference.toml;
+// the full-resolution figures are in the report.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "src/deck.hpp"
 #include "validation/cases/explosion/explosion_case.hpp"
+#include "validation/reference.hpp"
 
 using namespace sph;
 
 TEST_CASE("explosion (rings 0.02 x 0.04, 3 929 particles) against Sedov-Taylor", "[validation][explosion]") {
+  const auto ref = validation::Reference::load(SPH_CASE_REFERENCE);
   const auto deck = driver::load_deck(SPH_CASE_DIR "/explosion.toml",
                                       {"block.0.ring_spacing=0.02", "block.1.ring_spacing=0.02",
                                        "block.0.arc_spacing=0.04", "block.1.arc_spacing=0.04"});
-  const auto h = validation::measure_blast(deck, {0.4e-3, 0.6e-3, 1.4e-3}, {}, {});
-  REQUIRE(h.samples.size() == 3);
-  // Measured 2026-12-13 with the deck's summation density and density-following
-  // h (half-rise radius vs Sedov; roundness (max-min)/mean; density L1 / exact
-  // peak): t = 0.4e-3: +2.9 %, 0.020, 0.058; 0.6e-3: +3.4 %, 0.012, 0.063;
-  // 1.4e-3: +3.2 %, 0.019, 0.061. At this h (0.057) the half-rise radius of the
-  // exact profile smoothed by the kernel is itself +3.6 % / +1.9 % ahead at
-  // 0.6e-3 / 1.4e-3. With the continuity density the radius lagged, -5.8 % at
-  // 1.4e-3: the expanding hot core kept too much of the energy.
+  const auto& times = ref.series("reduced_run.times", "measured", "s");
+  const auto h = validation::measure_blast(deck, times, {}, {});
+  REQUIRE(h.samples.size() == times.size());
+  // The recorded values (reference.toml) are well inside these bounds; there
+  // too why the half-rise radius runs a few per cent ahead at this h.
   for (const auto& s : h.samples) {
     INFO("t = " << s.t);
-    CHECK(std::abs(s.half_rise.mean / s.exact_radius - 1.0) < 0.05);
-    CHECK(s.half_rise.spread < 0.06);
-    CHECK(s.density_l1 < 0.15);
+    CHECK(std::abs(s.half_rise.mean / s.exact_radius - 1.0) < ref.value("reduced_run.shock_radius", "tolerance", "1"));
+    CHECK(s.half_rise.spread < ref.value("reduced_run.roundness", "bound", "1"));
+    CHECK(s.density_l1 < ref.value("reduced_run.density_l1", "bound", "1"));
     CHECK(s.half_rise.sectors == 32);
   }
-  CHECK(std::abs(h.energy_end - h.energy_start) < 1e-3 * h.energy_start);
+  CHECK(std::abs(h.energy_end - h.energy_start) < ref.value("reduced_run.energy", "bound", "1") * h.energy_start);
 }

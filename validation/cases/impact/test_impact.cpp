@@ -1,61 +1,88 @@
 // The impact cases (issue 5): the geometry read from the shipped decks, and
 // coarse, short runs of both impacts that check conservation and that every
 // cloud measurement runs and is sane. The full-resolution figures are in the
-// reports (impact_report) and the closing note.
+// reports (impact_report) and the closing note. Reference numbers and bounds:
+// validation/cases/impact/reference.toml.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
 #include "src/deck.hpp"
 #include "validation/cases/impact/impact_case.hpp"
+#include "validation/reference.hpp"
 
 using namespace sph;
+
+namespace {
+
+const validation::Reference& reference() {
+  static const auto ref = validation::Reference::load(SPH_CASE_REFERENCE);
+  return ref;
+}
+
+}  // namespace
 
 TEST_CASE("impact geometry from the zinc deck: rod, plate faces, lateral extent and plate ids", "[validation][impact]") {
   const auto deck = driver::load_deck(SPH_CASE_DIR "/zn_rod_plate.toml");
   const auto g = validation::impact_geometry(deck);
+  const auto& ref = reference();
+  // the deck against T4-1554 and the paper's lattices
+  const double thickness = ref.value("zn_rod.plate_thickness", "experiment", "mm") * 1e-3;
+  const double length = ref.value("zn_rod.plate_length", "paper", "mm") * 1e-3;
+  const auto& coarse = ref.series("zn_rod.lattice_9980", "paper", "particles");  // rod across, along; plate across, through
   CHECK(g.projectile_block == 0);
   CHECK(g.plate_block == 1);
-  CHECK(g.speed == Approx(4970.0));
+  CHECK(g.speed == Approx(ref.value("zn_rod.impact_speed", "experiment", "m/s")));
   CHECK(g.axis_direction[0] == Approx(0.0).margin(1e-15));
   CHECK(g.axis_direction[1] == Approx(-1.0));
-  CHECK(g.front_face == Approx(0.0).margin(1e-15));  // axial s = -y: the plate spans y in [-0.965, 0] mm
-  CHECK(g.rear_face == Approx(0.965e-3));
-  CHECK(g.plate_thickness == Approx(0.965e-3));
-  CHECK(g.lateral_min == Approx(-20e-3));
-  CHECK(g.lateral_max == Approx(20e-3));
+  CHECK(g.front_face == Approx(0.0).margin(1e-15));  // axial s = -y: the plate spans y in [-thickness, 0]
+  CHECK(g.rear_face == Approx(thickness));
+  CHECK(g.plate_thickness == Approx(thickness));
+  CHECK(g.lateral_min == Approx(-0.5 * length));
+  CHECK(g.lateral_max == Approx(0.5 * length));
   CHECK(g.axis_lateral == Approx(0.0).margin(1e-15));
-  CHECK(g.plate_id_begin == 40 * 146);
-  CHECK(g.plate_id_end == 40 * 146 + 414 * 10);
-  CHECK(g.plate_spacing == Approx(40e-3 / 414));
+  CHECK(g.plate_id_begin == coarse.at(0) * coarse.at(1));
+  CHECK(g.plate_id_end == coarse.at(0) * coarse.at(1) + coarse.at(2) * coarse.at(3));
+  CHECK(g.plate_spacing == Approx(length / coarse.at(2)));
 
   const auto fine = validation::impact_geometry(driver::load_deck(SPH_CASE_DIR "/zn_rod_plate_fine.toml"));
-  CHECK(fine.plate_id_end == 56 * 204 + 580 * 14);  // 19 544 (the paper's text says 19 554)
+  const auto& lattice = ref.series("zn_rod.lattice_19544", "paper", "particles");
+  CHECK(fine.plate_id_end == lattice.at(0) * lattice.at(1) + lattice.at(2) * lattice.at(3));
 }
 
 namespace {
 
-void check_coarse_impact(const driver::Deck& deck, double t_end, double projectile_width) {
+/// The projectile's lateral extent: its lattice's width in x, across the impact axis (-y).
+double projectile_width(const driver::Deck& deck) {
+  const auto& b = deck.blocks.at(validation::impact_geometry(deck).projectile_block);
+  return b.cell[0] * b.count[0];
+}
+
+void check_coarse_impact(const driver::Deck& deck, double t_end) {
+  const auto& ref = reference();
   const auto h = validation::measure_impact(deck, {0.5 * t_end, t_end}, {});
   const auto& g = h.geometry;
+  const double width = projectile_width(deck);
+  const auto [breakout_lo, breakout_hi] = ref.range("coarse_run.breakout", "bound", "1");
+  const auto [speed_lo, speed_hi] = ref.range("coarse_run.front_velocity", "bound", "1");
+  const auto [hole_lo, hole_hi] = ref.range("coarse_run.hole", "bound", "1");
   REQUIRE(h.samples.size() == 2);
   INFO("cycles " << h.cycles);
-  CHECK(h.cycles > 100);
-  CHECK(std::abs(h.energy_end / h.energy_start - 1.0) < 2e-3);
-  CHECK(std::abs(h.momentum_end / h.momentum_start - 1.0) < 1e-12);
+  CHECK(h.cycles > ref.value("coarse_run.cycles", "bound", "cycles"));
+  CHECK(std::abs(h.energy_end / h.energy_start - 1.0) < ref.value("coarse_run.energy", "bound", "1"));
+  CHECK(std::abs(h.momentum_end / h.momentum_start - 1.0) < ref.value("coarse_run.momentum", "bound", "1"));
   for (const auto& s : h.samples) {
     INFO("t = " << s.t);
     // debris behind the plate, its front not faster than a few times the impact
     REQUIRE(s.cloud.count > 0);
     CHECK(s.cloud.length_extreme > 0.0);
     CHECK(s.length_vertex > 0.0);
-    // the extreme front leads speed x t (SPH breakout overshoot, closing note);
-    // measured 2026-12-13 in these coarse runs, length / (speed t): zinc 1.09
-    // (1.5 us), 1.18 (3 us); Cu/Al 1.14 (1 us), 1.39 (2 us)
-    CHECK(s.cloud.length_extreme > 0.8 * g.speed * s.t - g.plate_thickness);
-    CHECK(s.cloud.length_extreme < 1.6 * g.speed * s.t);
-    CHECK(s.velocity_vertex.velocity > 0.5 * g.speed);
-    CHECK(s.velocity_vertex.velocity < 2.5 * g.speed);
+    // the extreme front leads speed x t (SPH breakout overshoot, closing note;
+    // recorded ratios in reference.toml)
+    CHECK(s.cloud.length_extreme > breakout_lo * g.speed * s.t - g.plate_thickness);
+    CHECK(s.cloud.length_extreme < breakout_hi * g.speed * s.t);
+    CHECK(s.velocity_vertex.velocity > speed_lo * g.speed);
+    CHECK(s.velocity_vertex.velocity < speed_hi * g.speed);
     CHECK(s.cloud.lateral.width > 0.0);
     CHECK(s.hole.width < g.lateral_max - g.lateral_min);
     CHECK_FALSE(s.hole.open_low);
@@ -64,9 +91,9 @@ void check_coarse_impact(const driver::Deck& deck, double t_end, double projecti
   // the cloud grows; by the end a hole is punched (at mid-time the Cu/Al plate
   // is still bulging within one thickness of its faces)
   CHECK(h.samples[1].length_vertex > h.samples[0].length_vertex);
-  // measured: zinc 10.0 mm for a 3.98 mm rod, Cu/Al 16.1 mm for an 11.04 mm disk
-  CHECK(h.samples[1].hole.width > projectile_width);
-  CHECK(h.samples[1].hole.width < 3.0 * projectile_width);
+  // (recorded widths in reference.toml)
+  CHECK(h.samples[1].hole.width > hole_lo * width);
+  CHECK(h.samples[1].hole.width < hole_hi * width);
   CHECK(h.samples[1].failed > 0);  // the spall cut-off acted
 }
 
@@ -76,7 +103,7 @@ TEST_CASE("coarse zinc rod on zinc plate (2 495 particles, 3 us): conservation a
           "[validation][impact]") {
   const auto deck = driver::load_deck(SPH_CASE_DIR "/zn_rod_plate.toml",
                                       {"block.0.count=[20,73]", "block.1.count=[207,5]", "numerics.end_time=3us"});
-  check_coarse_impact(deck, 3e-6, 3.98e-3);
+  check_coarse_impact(deck, 3e-6);
 }
 
 TEST_CASE("coarse copper disk on aluminium plate (4 068 particles, 2 us): conservation and the cloud measurements",
@@ -85,5 +112,5 @@ TEST_CASE("coarse copper disk on aluminium plate (4 068 particles, 2 us): conser
       SPH_CASE_DIR "/cu_al_impact.toml",
       {"block.0.count=[48,15]", "block.0.spacing=0.23mm", "block.0.smoothing_length=0.46mm", "block.1.count=[279,12]",
        "block.1.spacing=0.23mm", "block.1.smoothing_length=0.46mm", "numerics.end_time=2us"});
-  check_coarse_impact(deck, 2e-6, 48 * 0.23e-3);
+  check_coarse_impact(deck, 2e-6);
 }

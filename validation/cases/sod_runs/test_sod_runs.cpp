@@ -1,6 +1,6 @@
 // The paper's four shock-tube runs (Fig. 1): variable-h rules behave as their
 // sources say, conserve momentum, and the errors stay within bounds set from
-// the measurements recorded here.
+// the measurements recorded in validation/cases/sod_runs/reference.toml.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -8,12 +8,18 @@
 #include <map>
 
 #include "src/deck.hpp"
+#include "validation/reference.hpp"
 #include "validation/sod.hpp"
 #include "validation/cases/sod_runs/sod_runs.hpp"
 
 using namespace sph;
 
 namespace {
+
+const validation::Reference& reference() {
+  static const auto ref = validation::Reference::load(SPH_CASE_REFERENCE);
+  return ref;
+}
 
 struct Measured {
   validation::SodRun run;
@@ -46,13 +52,14 @@ std::pair<double, double> initial_h_rho(const driver::Deck& deck, std::int64_t i
 }  // namespace
 
 TEST_CASE("every rule keeps h within sane bounds on the shock tube", "[validation][sod][smoothing_length]") {
+  const auto [lo, hi] = reference().range("smoothing_length.range", "bound", "h0");
   for (const auto& [name, m] : runs()) {
     INFO(name);
     for (std::size_t k = 0; k < m.run.x.size(); ++k) {
       if (m.run.x[k] < 0.0 || m.run.x[k] > 1.0) continue;
       const double h0 = initial_h_rho(m.deck, m.run.id[k]).first;
-      REQUIRE(m.run.h[k] > 0.25 * h0);
-      REQUIRE(m.run.h[k] < 4.0 * h0);
+      REQUIRE(m.run.h[k] > lo * h0);
+      REQUIRE(m.run.h[k] < hi * h0);
     }
   }
 }
@@ -69,49 +76,50 @@ TEST_CASE("Benz h keeps h rho constant in 1D; Steinmetz-Muller tracks it to the 
     return worst;
   };
   // Benz: d(h rho)/dt = 0 exactly in the semi-discrete equations; the leapfrog
-  // keeps it to O(dt^2), worst through the shock. Measured 2026-12-13: 6.3e-3.
-  CHECK(spread(runs().at("benz")) < 2e-2);
+  // keeps it to O(dt^2), worst through the shock.
+  CHECK(spread(runs().at("benz")) < reference().value("smoothing_length.benz_h_rho", "bound", "1"));
 
   // Steinmetz-Muller: the rule holds the neighbour count N_i (|x_ij| < 2 h_i)
-  // near N_s, the initial median (6 in 1D at h = 2 dx).
+  // near N_s, the initial median in 1D at h = 2 dx.
+  const int target = static_cast<int>(reference().value("smoothing_length.steinmetz_muller_count", "theory", "neighbours"));
+  const auto& bound = reference().series("smoothing_length.steinmetz_muller_count", "bound", "neighbours");
   const auto& sm = runs().at("steinmetz_muller").run;
   std::vector<int> off;
   for (std::size_t i = 0; i < sm.x.size(); ++i) {
     if (sm.x[i] < 0.0 || sm.x[i] > 1.0) continue;
     int n = 0;
     for (std::size_t j = 0; j < sm.x.size(); ++j) n += j != i && std::abs(sm.x[i] - sm.x[j]) < 2.0 * sm.h[i];
-    off.push_back(std::abs(n - 6));
+    off.push_back(std::abs(n - target));
   }
   std::sort(off.begin(), off.end());
   const int median = off[off.size() / 2], worst = off.back();
   INFO("median |N - N_s| " << median << ", worst " << worst);
-  CHECK(median == 0);
-  CHECK(worst <= 2);
+  CHECK(median <= bound.at(0));
+  CHECK(worst <= bound.at(1));
 }
 
 TEST_CASE("momentum is conserved to round-off with variable h", "[validation][sod][smoothing_length]") {
+  const double momentum = reference().value("conservation.momentum", "bound", "kg/(m s)");
+  const double energy = reference().value("conservation.energy", "bound", "1");
   for (const auto& [name, m] : runs()) {
     INFO(name);
-    CHECK(std::abs(m.run.momentum_end - m.run.momentum_start) < 1e-14);
-    CHECK(std::abs(m.run.energy_end - m.run.energy_start) < 1e-4 * m.run.energy_start);
+    CHECK(std::abs(m.run.momentum_end - m.run.momentum_start) < momentum);
+    CHECK(std::abs(m.run.energy_end - m.run.energy_start) < energy * m.run.energy_start);
   }
 }
 
 TEST_CASE("the four runs' L1 errors stay within bounds", "[validation][sod]") {
-  // Measured 2026-12-13 (L1 rho, u, P over [0, 1] at t = 0.23); bounds +30 %:
-  //   constant h, unequal masses  9.83e-3  1.91e-2  1.19e-2
-  //   Benz                        7.74e-3  9.18e-3  9.26e-3
-  //   Steinmetz-Muller            7.97e-3  1.31e-2  9.24e-3
-  //   constant h, equal masses    9.37e-3  9.84e-3  1.14e-2
-  struct Bound { const char* name; double rho, u, p; };
-  for (const Bound& b : {Bound{"constant_h", 9.83e-3, 1.91e-2, 1.19e-2}, Bound{"benz", 7.74e-3, 9.18e-3, 9.26e-3},
-                         Bound{"steinmetz_muller", 7.97e-3, 1.31e-2, 9.24e-3},
-                         Bound{"equal_mass", 9.37e-3, 9.84e-3, 1.14e-2}}) {
-    INFO(b.name);
-    const auto& e = runs().at(b.name).run.errors;
-    CHECK(e.rho < 1.3 * b.rho);
-    CHECK(e.u < 1.3 * b.u);
-    CHECK(e.p < 1.3 * b.p);
+  // Each run's L1 rho, u, P over [0, 1] at the end time below its recorded values
+  // plus a margin; the constant-h run is cases/sod.toml as it is, whose bounds
+  // test_sod checks (validation/cases/sod/reference.toml).
+  const double margin = reference().value("l1_error.margin", "bound", "1");
+  for (const char* name : {"benz", "steinmetz_muller", "equal_mass"}) {
+    INFO(name);
+    const auto& recorded = reference().series(std::string("l1_error.") + name, "measured", "1");
+    const auto& e = runs().at(name).run.errors;
+    CHECK(e.rho < margin * recorded.at(0));
+    CHECK(e.u < margin * recorded.at(1));
+    CHECK(e.p < margin * recorded.at(2));
   }
   // The paper: constant h was worst with unequal masses; both variable-h rules
   // beat it in every norm here.
@@ -123,16 +131,17 @@ TEST_CASE("the four runs' L1 errors stay within bounds", "[validation][sod]") {
 }
 
 TEST_CASE("constant h with equal masses beats constant h with unequal masses in density", "[validation][sod]") {
-  // The paper's finding. Measured: 9.37e-3 vs 9.83e-3 (a small margin, with one
-  // h for both sides; with h = 2 dx per block it reverses: 1.63e-2, see the report).
+  // The paper's finding, by a small margin with one h for both sides; with
+  // h = 2 dx per block it reverses (reference.toml, the report).
   CHECK(runs().at("equal_mass").run.errors.rho < runs().at("constant_h").run.errors.rho);
 }
 
 TEST_CASE("shock and contact widths are measured for every run", "[validation][sod]") {
+  const auto [lo, hi] = reference().range("shock_width", "bound", "particles");
   for (const auto& [name, m] : runs()) {
     INFO(name);
     CHECK(m.run.shock.found);
-    CHECK(m.run.shock.particles >= 2);
-    CHECK(m.run.shock.particles <= 20);
+    CHECK(m.run.shock.particles >= lo);
+    CHECK(m.run.shock.particles <= hi);
   }
 }
