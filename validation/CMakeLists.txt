@@ -46,7 +46,7 @@ if(BUILD_TESTING)
   )
   target_link_libraries(test_validation PRIVATE sph_validation sph_report sph_catch_main)
   target_compile_definitions(test_validation PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(test_validation PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS validation)
+  catch_discover_tests(test_validation EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS validation)
 endif()
 
 include(cmake/sph_validation_case.cmake)

@@ -85,7 +85,9 @@ function(sph_validation_case)
     add_executable(test_${name} ${case_TEST})
     target_link_libraries(test_${name} PRIVATE ${libraries} sph_catch_main)
     target_compile_definitions(test_${name} PRIVATE ${definitions})
-    catch_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    # -w NoTests: a test whose name ctest got wrong (a ';' splits it) matches
+    # nothing and fails instead of passing without running
+    catch_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} EXTRA_ARGS -w NoTests
                          PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS validation_${name})
   endif()
 

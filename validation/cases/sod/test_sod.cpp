@@ -2,6 +2,8 @@
 // solution, with the bounds of validation/cases/sod/reference.toml.
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,6 +29,7 @@ double median_in(const validation::SodRun& r, const std::vector<double>& f, doub
 TEST_CASE("Sod shock tube (cases/sod.toml) matches the exact Riemann solution", "[validation][sod]") {
   const auto ref = validation::Reference::load(SPH_CASE_REFERENCE);
   const auto deck = driver::load_deck(SPH_CASE_DIR "/sod.toml");
+  omp_set_num_threads(1);  // 400 particles in 1D: one thread is faster, the same bits
   driver::RunOptions options;
   options.no_output = true;
   options.quiet = true;

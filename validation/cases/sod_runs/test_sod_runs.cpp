@@ -3,6 +3,8 @@
 // the measurements recorded in validation/cases/sod_runs/reference.toml.
 #include <catch2/catch.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -26,19 +28,30 @@ struct Measured {
   driver::Deck deck;
 };
 
-const std::map<std::string, Measured>& runs() {
-  static const std::map<std::string, Measured> all = [] {
-    std::map<std::string, Measured> m;
-    for (const auto& v : validation::paper_sod_variants()) {
-      const auto deck = driver::load_deck(SPH_CASE_DIR "/" + v.deck, v.overrides);
-      driver::RunOptions options;
-      options.quiet = true;
-      options.no_output = true;
-      options.out = std::filesystem::temp_directory_path() / ("sph_test_sod_runs_" + v.name);
-      m.emplace(v.name, Measured{validation::run_sod(deck, options), deck});
-    }
-    return m;
-  }();
+/// One run, made the first time a test asks for it (each test case is its own
+/// process under ctest, so a test pays only for the runs it looks at).
+const Measured& run(const std::string& name) {
+  static std::map<std::string, Measured> done;
+  if (const auto it = done.find(name); it != done.end()) return it->second;
+  for (const auto& v : validation::paper_sod_variants()) {
+    if (v.name != name) continue;
+    const auto deck = driver::load_deck(SPH_CASE_DIR "/" + v.deck, v.overrides);
+    // 400 particles in 1D: one thread is faster (and gives the same bits on
+    // any thread count); ctest runs two tests at once
+    omp_set_num_threads(1);
+    driver::RunOptions options;
+    options.quiet = true;
+    options.no_output = true;
+    options.out = std::filesystem::temp_directory_path() / ("sph_test_sod_runs_" + v.name);
+    return done.emplace(v.name, Measured{validation::run_sod(deck, options), deck}).first->second;
+  }
+  throw std::invalid_argument("no Sod run " + name);
+}
+
+/// Every run, by name.
+std::map<std::string, const Measured*> runs() {
+  std::map<std::string, const Measured*> all;
+  for (const auto& v : validation::paper_sod_variants()) all[v.name] = &run(v.name);
   return all;
 }
 
@@ -51,20 +64,46 @@ std::pair<double, double> initial_h_rho(const driver::Deck& deck, std::int64_t i
 
 }  // namespace
 
-TEST_CASE("every rule keeps h within sane bounds on the shock tube", "[validation][sod][smoothing_length]") {
-  const auto [lo, hi] = reference().range("smoothing_length.range", "bound", "h0");
-  for (const auto& [name, m] : runs()) {
-    INFO(name);
-    for (std::size_t k = 0; k < m.run.x.size(); ++k) {
-      if (m.run.x[k] < 0.0 || m.run.x[k] > 1.0) continue;
-      const double h0 = initial_h_rho(m.deck, m.run.id[k]).first;
-      REQUIRE(m.run.h[k] > lo * h0);
-      REQUIRE(m.run.h[k] < hi * h0);
+// The checks every run takes, in one test case (its own process under ctest):
+// the five runs are made once for the three sections.
+TEST_CASE("every run keeps h within bounds, conserves momentum and energy, and has a shock width",
+          "[validation][sod][smoothing_length]") {
+  SECTION("every rule keeps h within sane bounds on the shock tube") {
+    const auto [lo, hi] = reference().range("smoothing_length.range", "bound", "h0");
+    for (const auto& [name, p] : runs()) {
+      const Measured& m = *p;
+      INFO(name);
+      for (std::size_t k = 0; k < m.run.x.size(); ++k) {
+        if (m.run.x[k] < 0.0 || m.run.x[k] > 1.0) continue;
+        const double h0 = initial_h_rho(m.deck, m.run.id[k]).first;
+        REQUIRE(m.run.h[k] > lo * h0);
+        REQUIRE(m.run.h[k] < hi * h0);
+      }
+    }
+  }
+  SECTION("momentum is conserved to round-off with variable h") {
+    const double momentum = reference().value("conservation.momentum", "bound", "kg/(m s)");
+    const double energy = reference().value("conservation.energy", "bound", "1");
+    for (const auto& [name, p] : runs()) {
+      const Measured& m = *p;
+      INFO(name);
+      CHECK(std::abs(m.run.momentum_end - m.run.momentum_start) < momentum);
+      CHECK(std::abs(m.run.energy_end - m.run.energy_start) < energy * m.run.energy_start);
+    }
+  }
+  SECTION("shock and contact widths are measured for every run") {
+    const auto [lo, hi] = reference().range("shock_width", "bound", "particles");
+    for (const auto& [name, p] : runs()) {
+      const Measured& m = *p;
+      INFO(name);
+      CHECK(m.run.shock.found);
+      CHECK(m.run.shock.particles >= lo);
+      CHECK(m.run.shock.particles <= hi);
     }
   }
 }
 
-TEST_CASE("Benz h keeps h rho constant in 1D; Steinmetz-Muller tracks it to the count granularity",
+TEST_CASE("Benz h keeps h rho constant in 1D and Steinmetz-Muller tracks it to the count granularity",
           "[validation][sod][smoothing_length]") {
   auto spread = [](const Measured& m) {
     double worst = 0;
@@ -77,13 +116,13 @@ TEST_CASE("Benz h keeps h rho constant in 1D; Steinmetz-Muller tracks it to the 
   };
   // Benz: d(h rho)/dt = 0 exactly in the semi-discrete equations; the leapfrog
   // keeps it to O(dt^2), worst through the shock.
-  CHECK(spread(runs().at("benz")) < reference().value("smoothing_length.benz_h_rho", "bound", "1"));
+  CHECK(spread(run("benz")) < reference().value("smoothing_length.benz_h_rho", "bound", "1"));
 
   // Steinmetz-Muller: the rule holds the neighbour count N_i (|x_ij| < 2 h_i)
   // near N_s, the initial median in 1D at h = 2 dx.
   const int target = static_cast<int>(reference().value("smoothing_length.steinmetz_muller_count", "theory", "neighbours"));
   const auto& bound = reference().series("smoothing_length.steinmetz_muller_count", "bound", "neighbours");
-  const auto& sm = runs().at("steinmetz_muller").run;
+  const auto& sm = run("steinmetz_muller").run;
   std::vector<int> off;
   for (std::size_t i = 0; i < sm.x.size(); ++i) {
     if (sm.x[i] < 0.0 || sm.x[i] > 1.0) continue;
@@ -98,16 +137,6 @@ TEST_CASE("Benz h keeps h rho constant in 1D; Steinmetz-Muller tracks it to the 
   CHECK(worst <= bound.at(1));
 }
 
-TEST_CASE("momentum is conserved to round-off with variable h", "[validation][sod][smoothing_length]") {
-  const double momentum = reference().value("conservation.momentum", "bound", "kg/(m s)");
-  const double energy = reference().value("conservation.energy", "bound", "1");
-  for (const auto& [name, m] : runs()) {
-    INFO(name);
-    CHECK(std::abs(m.run.momentum_end - m.run.momentum_start) < momentum);
-    CHECK(std::abs(m.run.energy_end - m.run.energy_start) < energy * m.run.energy_start);
-  }
-}
-
 TEST_CASE("the four runs' L1 errors stay within bounds", "[validation][sod]") {
   // Each run's L1 rho, u, P over [0, 1] at the end time below its recorded values
   // plus a margin; the constant-h run is cases/sod.toml as it is, whose bounds
@@ -116,7 +145,7 @@ TEST_CASE("the four runs' L1 errors stay within bounds", "[validation][sod]") {
   for (const char* name : {"benz", "steinmetz_muller", "equal_mass"}) {
     INFO(name);
     const auto& recorded = reference().series(std::string("l1_error.") + name, "measured", "1");
-    const auto& e = runs().at(name).run.errors;
+    const auto& e = run(name).run.errors;
     CHECK(e.rho < margin * recorded.at(0));
     CHECK(e.u < margin * recorded.at(1));
     CHECK(e.p < margin * recorded.at(2));
@@ -125,23 +154,14 @@ TEST_CASE("the four runs' L1 errors stay within bounds", "[validation][sod]") {
   // beat it in every norm here.
   for (const char* rule : {"benz", "steinmetz_muller"}) {
     INFO(rule);
-    CHECK(runs().at(rule).run.errors.rho < runs().at("constant_h").run.errors.rho);
-    CHECK(runs().at(rule).run.errors.u < runs().at("constant_h").run.errors.u);
+    CHECK(run(rule).run.errors.rho < run("constant_h").run.errors.rho);
+    CHECK(run(rule).run.errors.u < run("constant_h").run.errors.u);
   }
 }
 
 TEST_CASE("constant h with equal masses beats constant h with unequal masses in density", "[validation][sod]") {
   // The paper's finding, by a small margin with one h for both sides; with
   // h = 2 dx per block it reverses (reference.toml, the report).
-  CHECK(runs().at("equal_mass").run.errors.rho < runs().at("constant_h").run.errors.rho);
+  CHECK(run("equal_mass").run.errors.rho < run("constant_h").run.errors.rho);
 }
 
-TEST_CASE("shock and contact widths are measured for every run", "[validation][sod]") {
-  const auto [lo, hi] = reference().range("shock_width", "bound", "particles");
-  for (const auto& [name, m] : runs()) {
-    INFO(name);
-    CHECK(m.run.shock.found);
-    CHECK(m.run.shock.particles >= lo);
-    CHECK(m.run.shock.particles <= hi);
-  }
-}
