@@ -18,12 +18,6 @@ namespace sph::driver {
 
 namespace {
 
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 int line_of(const toml::node* n) { return n ? static_cast<int>(n->source().begin.line) : 0; }
 
@@ -193,7 +187,7 @@ std::optional<std::string> check_value(const DeckValue& v, const KeySpec& k, int
   const std::string note = *k.limits.note ? std::string(" ") + k.limits.note : "";
   auto check = [&](double x, const char* along) -> std::optional<std::string> {
     if (k.limits.contains(x, dim)) return std::nullopt;
-    return must(k.limits.text() + along + note, show(x));
+    return must(k.limits.text() + along + note, show_number(x));
   };
   if (const double* x = std::get_if<double>(&v)) return check(*x, "");
   if (const long* x = std::get_if<long>(&v)) return check(static_cast<double>(*x), "");

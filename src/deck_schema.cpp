@@ -13,12 +13,6 @@ namespace sph::driver {
 
 namespace {
 
-std::string show(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 using T = KeyType;
 using Q = Quantity;
@@ -309,12 +303,12 @@ std::vector<TableRule> declare_rules() {
          double len = 0.0;
          for (double c : e.numbers("normal")) len += c * c;
          if (len > 0.0) return std::nullopt;
-         return show(std::sqrt(len));
+         return show_number(std::sqrt(len));
        }},
       {"boundary", "type", "periodic", "upper", "> lower",
        [](const Entry& e, const Deck&) -> Got {
          if (e.number("upper") > e.number("lower")) return std::nullopt;
-         return show(e.number("upper"));
+         return show_number(e.number("upper"));
        }},
       {"material", nullptr, nullptr, "name", "unique",
        [](const Entry& e, const Deck& d) -> Got {
@@ -335,7 +329,7 @@ std::vector<TableRule> declare_rules() {
       {"block", "shape", "lattice", "rotation", "0 outside 2D",
        [](const Entry& e, const Deck&) -> Got {
          if (e.number("rotation") == 0.0 || e.dimension == 2) return std::nullopt;
-         return show(e.number("rotation"));
+         return show_number(e.number("rotation"));
        }},
       {"block", "shape", "lattice", "hydrostatic", "used with an isothermal material",
        [](const Entry& e, const Deck& d) -> Got {
@@ -347,7 +341,7 @@ std::vector<TableRule> declare_rules() {
       {"block", "shape", "rings", "outer_radius", ">= inner_radius + ring_spacing",
        [](const Entry& e, const Deck&) -> Got {
          if (e.number("outer_radius") >= e.number("inner_radius") + e.number("ring_spacing")) return std::nullopt;
-         return show(e.number("outer_radius"));
+         return show_number(e.number("outer_radius"));
        }},
   };
 }
@@ -373,12 +367,12 @@ bool Range::contains(double v, int dimension) const {
 std::string Range::text() const {
   switch (kind) {
     case Kind::any: return "";
-    case Kind::above: return "> " + show(lo);
-    case Kind::at_least: return ">= " + show(lo);
-    case Kind::below: return "< " + show(hi);
+    case Kind::above: return "> " + show_number(lo);
+    case Kind::at_least: return ">= " + show_number(lo);
+    case Kind::below: return "< " + show_number(hi);
     case Kind::within:
-      return std::string("in ") + (lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]");
-    case Kind::zero_or_at_least: return "0 or >= " + show(lo);
+      return std::string("in ") + (lo_open ? "(" : "[") + show_number(lo) + ", " + show_number(hi) + (hi_open ? ")" : "]");
+    case Kind::zero_or_at_least: return "0 or >= " + show_number(lo);
     case Kind::axis: return "0 .. dimension - 1";
   }
   return "";
@@ -594,6 +588,13 @@ std::string describe_deck_keys() {
     }
   }
   return out.str();
+}
+
+std::string show_number(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
 }
 
 }  // namespace sph::driver

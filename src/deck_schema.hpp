@@ -200,4 +200,7 @@ const ChoiceFamily& mie_gruneisen_forms();
 /// The paper's Table 1 metals (material.library, physics::table1_material).
 const ChoiceFamily& table1_materials();
 
+/// A number as error messages and `sph keys` show it (10 significant digits).
+std::string show_number(double v);
+
 }  // namespace sph::driver
