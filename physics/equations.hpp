@@ -178,9 +178,9 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
     for (std::size_t j = 0; j < n; ++j) {
       Terms sum = accumulated_[j];
       for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) sum.add(slots_[col_slot[k]]);
-      p.dv_dt[j] = Eigen::Map<const Vec>(sum.a);
-      p.drho_dt[j] = p.rho[j] * sum.b;
-      p.de_dt[j] = sum.c;
+      p.dv_dt[j] = Eigen::Map<const Vec>(sum.acceleration);
+      p.drho_dt[j] = p.rho[j] * sum.density_rate_over_rho;
+      p.de_dt[j] = sum.energy_rate;
     }
   }
 }

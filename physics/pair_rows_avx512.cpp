@@ -21,7 +21,7 @@
 // inline function compiled for AVX-512 can stand in for a scalar copy at link
 // time.
 #include <algorithm>
-#include <cstddef>
+#include <cstddef>  // offsetof
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -91,6 +91,12 @@ struct Rows {
   using PackTerms = PairTerms<D8, Dim>;
   static constexpr int terms = Dim + 2;  // doubles per PairTerms
   static_assert(sizeof(Terms) == terms * sizeof(double), "PairTerms is its doubles, in order");
+  // where each field sits in a record read as raw doubles (below: transpose, mine[...])
+  static constexpr int density_at = Dim, energy_at = Dim + 1;
+  static_assert(offsetof(Terms, acceleration) == 0 &&
+                    offsetof(Terms, density_rate_over_rho) == density_at * sizeof(double) &&
+                    offsetof(Terms, energy_rate) == energy_at * sizeof(double),
+                "PairTerms: acceleration[Dim], density_rate_over_rho, energy_rate");
   static constexpr int terms_shift = 5;  // sizeof(Terms) = 1 << terms_shift bytes (2D)
   static_assert(Dim != 2 || sizeof(Terms) == 1u << terms_shift, "32-byte records in 2D");
 
@@ -133,15 +139,17 @@ struct Rows {
   static void transpose(const PackTerms& t, __m512d (&out)[4]) {
     static_assert(terms == 4, "records of 4 doubles (2D)");
     const __m512i low = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), high = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
-    const __m512d a_low = _mm512_permutex2var_pd(t.a[0].v, low, t.a[1].v);  // a0 a1 of lanes 0-3
-    const __m512d a_high = _mm512_permutex2var_pd(t.a[0].v, high, t.a[1].v);
-    const __m512d bc_low = _mm512_permutex2var_pd(t.b.v, low, t.c.v);  // b c of lanes 0-3
-    const __m512d bc_high = _mm512_permutex2var_pd(t.b.v, high, t.c.v);
+    // acceleration[0], acceleration[1] of lanes 0-3 (low) and 4-7 (high), interleaved
+    const __m512d acceleration_low = _mm512_permutex2var_pd(t.acceleration[0].v, low, t.acceleration[1].v);
+    const __m512d acceleration_high = _mm512_permutex2var_pd(t.acceleration[0].v, high, t.acceleration[1].v);
+    // density_rate_over_rho, energy_rate of lanes 0-3 and 4-7, interleaved
+    const __m512d rates_low = _mm512_permutex2var_pd(t.density_rate_over_rho.v, low, t.energy_rate.v);
+    const __m512d rates_high = _mm512_permutex2var_pd(t.density_rate_over_rho.v, high, t.energy_rate.v);
     const __m512i first = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), second = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
-    out[0] = _mm512_permutex2var_pd(a_low, first, bc_low);
-    out[1] = _mm512_permutex2var_pd(a_low, second, bc_low);
-    out[2] = _mm512_permutex2var_pd(a_high, first, bc_high);
-    out[3] = _mm512_permutex2var_pd(a_high, second, bc_high);
+    out[0] = _mm512_permutex2var_pd(acceleration_low, first, rates_low);
+    out[1] = _mm512_permutex2var_pd(acceleration_low, second, rates_low);
+    out[2] = _mm512_permutex2var_pd(acceleration_high, first, rates_high);
+    out[3] = _mm512_permutex2var_pd(acceleration_high, second, rates_high);
   }
   /// Lane l's record of transpose()'s output.
   static __m256d record(const __m512d (&records)[4], int l) {
@@ -213,9 +221,9 @@ struct Rows {
         }
       }
       double* const mine = accumulated + terms * i;
-      for (int k = 0; k < Dim; ++k) mine[k] += simd::sum(own.a[k]);
-      mine[Dim] += simd::sum(own.b);
-      mine[Dim + 1] += simd::sum(own.c);
+      for (int k = 0; k < Dim; ++k) mine[k] += simd::sum(own.acceleration[k]);
+      mine[density_at] += simd::sum(own.density_rate_over_rho);
+      mine[energy_at] += simd::sum(own.energy_rate);
     }
   }
 };

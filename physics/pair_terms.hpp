@@ -120,15 +120,18 @@ struct PairPoint {
   typename Form::template Factors<T> factors;
 };
 
-/// The terms of one pair for one side: dv/dt (4), (1/rho) drho/dt (3), de/dt (5).
+/// The terms of one pair for one side, or their sum over a particle's pairs.
+/// Laid out as Dim + 2 doubles (per lane), in this order: the 8-lane rows
+/// (physics/pair_rows_avx512.cpp) read and write the records as raw doubles.
 template <class T, int Dim>
 struct PairTerms {
-  T a[Dim];
-  T b, c;
+  T acceleration[Dim];      ///< dv/dt, eq. (4)
+  T density_rate_over_rho;  ///< (1/rho) drho/dt, eq. (3): the pair loop multiplies by rho_i at the end
+  T energy_rate;            ///< de/dt, eq. (5)
   void add(const PairTerms& t) {
-    for (int k = 0; k < Dim; ++k) a[k] += t.a[k];
-    b += t.b;
-    c += t.c;
+    for (int k = 0; k < Dim; ++k) acceleration[k] += t.acceleration[k];
+    density_rate_over_rho += t.density_rate_over_rho;
+    energy_rate += t.energy_rate;
   }
 };
 
@@ -182,13 +185,13 @@ template <class Kernel, class Symmetrisation, class Form, class Viscosity, int D
   const T Pi_ij = viscosity(vr, r2, h_ij, i.sound_speed + j.sound_speed, i.rho + j.rho);
   const T sym = pressure.momentum + Pi_ij, none = 0.0;
   for (int k = 0; k < Dim; ++k) {
-    on_i.a[k] -= select(inside, (j.m * sym) * grad_W[k], none);  // eq. (4), i side
-    on_j.a[k] = select(inside, (i.m * sym) * grad_W[k], none);   // eq. (4), j side
+    on_i.acceleration[k] -= select(inside, (j.m * sym) * grad_W[k], none);  // eq. (4), i side
+    on_j.acceleration[k] = select(inside, (i.m * sym) * grad_W[k], none);   // eq. (4), j side
   }
-  on_i.b += select(inside, j.volume * vgrad, none);                                // eq. (3), i side
-  on_i.c += select(inside, j.m * (pressure.work_i + 0.5 * Pi_ij) * vgrad, none);   // eq. (5), i side
-  on_j.b = select(inside, i.volume * vgrad, none);                                 // eq. (3), j side
-  on_j.c = select(inside, i.m * (pressure.work_j + 0.5 * Pi_ij) * vgrad, none);    // eq. (5), j side
+  on_i.density_rate_over_rho += select(inside, j.volume * vgrad, none);                       // eq. (3), i side
+  on_i.energy_rate += select(inside, j.m * (pressure.work_i + 0.5 * Pi_ij) * vgrad, none);  // eq. (5), i side
+  on_j.density_rate_over_rho = select(inside, i.volume * vgrad, none);                        // eq. (3), j side
+  on_j.energy_rate = select(inside, i.m * (pressure.work_j + 0.5 * Pi_ij) * vgrad, none);   // eq. (5), j side
   return inside;
 }
 
