@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include <parallel/algorithm>
+#include "neighbour/parallel_sort.hpp"
 
 namespace sph::neighbour {
 
@@ -53,9 +53,11 @@ void spatial_order(const double* x, std::size_t n, double cell, std::vector<std:
     }
     keyed[i] = {morton_key<Dim>(c), i};
   }
-  // on all threads (libstdc++'s parallel mode); the (key, index) pairs are
-  // distinct, so the sorted order is the same for any thread count
-  __gnu_parallel::sort(keyed.begin(), keyed.end());
+  // on all threads where the library can (parallel_sort.hpp). The (key,
+  // index) pairs are distinct (the indices are), so there are no ties: the
+  // sorted order is the same for either sort and any thread count, and equal
+  // keys keep their index order.
+  parallel_sort(keyed.begin(), keyed.end());
   order.resize(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;
 }

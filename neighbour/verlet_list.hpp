@@ -27,11 +27,11 @@
 #include <vector>
 
 #include <omp.h>
-#include <parallel/algorithm>
 
 #include "neighbour/candidate_filter.hpp"
 #include "neighbour/kdtree.hpp"
 #include "neighbour/pair_list.hpp"
+#include "neighbour/parallel_sort.hpp"
 #include "neighbour/spatial_order.hpp"
 
 namespace sph::neighbour {
@@ -313,7 +313,10 @@ void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
   } else {
     // sparse: the occupied keys sorted, and the table (if any) from them
     group_key_ = keys_;
-    __gnu_parallel::sort(group_key_.begin(), group_key_.end());  // on all threads; keys: same result for any count
+    // on all threads where the library can (parallel_sort.hpp). Equal keys
+    // are equal integers, indistinguishable, and unique() keeps one of each:
+    // the same result for either sort and any thread count.
+    parallel_sort(group_key_.begin(), group_key_.end());
     group_key_.erase(std::unique(group_key_.begin(), group_key_.end()), group_key_.end());
     cell_group_.clear();
     if (dense) {
