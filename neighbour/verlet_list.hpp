@@ -1,29 +1,18 @@
 #pragma once
 // Verlet (skin) list built from the kd-tree: the half pair list holds every
-// pair closer than cutoff + skin at build time, and is rebuilt only when the
-// particles may have moved enough for a pair closer than the current cutoff to
-// be missing from it.
-//
-// Exactness rule: a pair absent from the list was at least R = cutoff_build +
-// skin apart at build time, and is now at least R - |D_i - D_j| apart, D being
-// the displacements since then. The list is complete for cutoff_now if every
-// absent pair is still >= cutoff_now apart. Two bounds, either suffices:
-//  (a) global: |D_i - D_j| <= d1 + d2, the two largest displacements;
-//  (b) grouped: the points are binned at build time into coarse spatial cells
-//      ("groups", edge `group_edge` x R). For a pair of groups (g, g') the
-//      pair's points are at least the distance between the groups' current
-//      bounding boxes apart, and |D_i - D_j| is at most the largest norm over
-//      the box difference [Dmin_g - Dmax_g', Dmax_g - Dmin_g']. The group pair
-//      is safe if either the boxes are >= cutoff apart or R - that bound >=
-//      cutoff. (b) sees that a body in bulk translation (the projectile
-//      before and during impact) has no relative displacement within itself,
-//      where (a) charges it twice its full displacement. With
-//      set_bounded_displacement (boundary images), (b) also needs d1 <= skin.
+// pair closer than R = cutoff + skin at build time, and is rebuilt only when
+// the particles may have moved enough for a pair closer than the current
+// cutoff to be missing from it. When that is, the displacement rules, is
+// neighbour/verlet_validity.hpp; this file is the builder: runs of nearby
+// consecutive points, a kd-tree over the runs' box centres, the exact
+// candidate filter (neighbour/candidate_filter.hpp), and the finished list
+// (local partners first, the transpose: neighbour/pair_list.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <omp.h>
@@ -31,8 +20,8 @@
 #include "neighbour/candidate_filter.hpp"
 #include "neighbour/kdtree.hpp"
 #include "neighbour/pair_list.hpp"
-#include "neighbour/parallel_sort.hpp"
 #include "neighbour/spatial_order.hpp"
+#include "neighbour/verlet_validity.hpp"
 
 namespace sph::neighbour {
 
@@ -40,17 +29,20 @@ template <int Dim>
 class VerletList {
  public:
   using Index = HalfPairList::Index;
+  static_assert(std::is_same_v<Index, typename VerletValidity<Dim>::Index>, "one index type");
 
   /// `skin` is an absolute length added to the cutoff at each build.
   explicit VerletList(double skin = 0.0) : skin_(skin) {}
 
+  /// Takes effect at the next build (the current list keeps the radius it
+  /// was built with).
   void set_skin(double skin) { skin_ = skin; }
   /// Also require every displacement to stay below the skin (less any growth
   /// of the cutoff). The caller needs this when it derived extra points from
   /// the distances at build time, e.g. boundary images made for the points
   /// within cutoff + skin of a wall: rule (b) alone lets a translating body
   /// move arbitrarily far, and a point that had no image could need one.
-  void set_bounded_displacement(bool on) { bounded_displacement_ = on; }
+  void set_bounded_displacement(bool on) { validity_.set_bounded_displacement(on); }
   double skin() const { return skin_; }
 
   /// Make the list complete for pairs closer than `cutoff` among the n points
@@ -61,19 +53,16 @@ class VerletList {
     return true;
   }
 
-  /// Whether the current list is complete for `cutoff` at positions `x`.
-  bool valid_for(const double* x, std::size_t n, double cutoff) const {
-    return n == built_n_ && still_valid(x, n, cutoff);
-  }
+  /// Whether the current list is complete for `cutoff` at positions `x`
+  /// (neighbour/verlet_validity.hpp).
+  bool valid_for(const double* x, std::size_t n, double cutoff) const { return validity_.valid_for(x, n, cutoff); }
 
   /// Unconditional rebuild (e.g. after particles were reordered).
   void rebuild(const double* x, std::size_t n, double cutoff);
 
-  /// Edge of the grouping cells of rule (b), in units of the list radius R.
-  /// Cu/Al impact to 6.4 us (1505 cycles): rule (a) alone 750 builds; (b)
-  /// with edge 2: 174, edge 1: 132, edge 0.5: 114 (but 4x the groups to check).
-  static constexpr double group_edge = 1.0;
-  std::size_t groups() const { return groups_; }
+  /// Edge of the grouping cells of the validity rule (b), in units of R.
+  static constexpr double group_edge = VerletValidity<Dim>::group_edge;
+  std::size_t groups() const { return validity_.groups(); }
 
   /// A build cuts the index order into runs of consecutive points whose
   /// bounding box is at most run_edge x R on every axis (at most max_run
@@ -90,27 +79,16 @@ class VerletList {
   bool vector_filter() const { return vector_filter_ && avx512_supported(); }
 
   const HalfPairList& pairs() const { return list_; }
-  double list_radius() const { return cutoff_built_ + skin_; }
+  /// R of the current list (0 before the first build).
+  double list_radius() const { return validity_.radius(); }
   std::size_t builds() const { return builds_; }
 
  private:
-  bool still_valid(const double* x, std::size_t n, double cutoff) const;
-  void assign_groups(std::size_t n, double radius);
-  bool groups_valid(double cutoff, double d1) const;
-  /// The group of cell key k, or no_group for an empty cell.
-  std::size_t group_of_cell(std::uint64_t k) const {
-    if (!cell_group_.empty()) return cell_group_[k] == static_cast<Index>(no_group) ? no_group : cell_group_[k];
-    const auto it = std::lower_bound(group_key_.begin(), group_key_.end(), k);
-    return it != group_key_.end() && *it == k ? static_cast<std::size_t>(it - group_key_.begin()) : no_group;
-  }
   void make_runs(std::size_t n, double edge);
 
   double skin_;
-  bool bounded_displacement_ = false;
-  double cutoff_built_ = 0.0;
-  std::size_t built_n_ = static_cast<std::size_t>(-1);
   std::size_t builds_ = 0;
-  std::vector<double> x_built_;
+  VerletValidity<Dim> validity_;  ///< the build positions and the rules that say when the list is stale
   KdTree<Dim> tree_;
   HalfPairList list_;
   /// Per-thread buffers of a build: the rows (the first `used` entries), the
@@ -131,214 +109,18 @@ class VerletList {
   std::vector<double> run_box_;     ///< per run: lower corner, upper corner (Dim each)
   std::vector<double> run_centre_;  ///< per run: the centre of its box (Dim), the points of tree_
   std::vector<double> run_half_diagonal_;  ///< per run: half its box's diagonal
-  // rule (b): group of each point at build time, and per (thread, group) the
-  // bounds [Dmin, Dmax, xmin, xmax] (Dim each) filled by still_valid
-  std::vector<Index> group_;
-  std::size_t groups_ = 0;
-  std::vector<std::uint64_t> keys_, group_key_;  ///< per point; per group, ascending
-  /// cell key -> group, when the grid has at most dense_cells_max cells (else
-  /// a binary search in group_key_): the validity check looks up to 11^Dim
-  /// cells per group every cycle
-  std::vector<Index> cell_group_;
-  static constexpr std::uint64_t dense_cells_max = std::uint64_t{1} << 22;
-  static constexpr std::size_t no_group = static_cast<std::size_t>(-1);
-  double group_cell_ = 0.0;                        ///< cell edge
-  std::uint64_t group_cells_[Dim] = {};             ///< cells per axis
-  mutable std::vector<double> bounds_;
-  static constexpr int stride = 4 * Dim;
 };
-
-template <int Dim>
-bool VerletList<Dim>::still_valid(const double* x, std::size_t n, double cutoff) const {
-  // Two largest displacements since the build, and each group's bounds; max
-  // and min are order-independent, so the decision does not depend on the
-  // thread count.
-  const int threads = omp_get_max_threads();
-  const double inf = std::numeric_limits<double>::infinity();
-  bounds_.resize(static_cast<std::size_t>(threads + 1) * groups_ * stride);
-  double d1 = 0.0, d2 = 0.0;
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = omp_get_thread_num();
-    double* mine = &bounds_[static_cast<std::size_t>(t + 1) * groups_ * stride];
-    for (std::size_t g = 0; g < groups_; ++g)
-      for (int a = 0; a < Dim; ++a) {
-        mine[g * stride + a] = mine[g * stride + 2 * Dim + a] = inf;            // minima
-        mine[g * stride + Dim + a] = mine[g * stride + 3 * Dim + a] = -inf;     // maxima
-      }
-    double t1 = 0.0, t2 = 0.0;
-#pragma omp for schedule(static) nowait
-    for (std::size_t i = 0; i < n; ++i) {
-      double* b = mine + group_[i] * stride;
-      double r2 = 0.0;
-      for (int a = 0; a < Dim; ++a) {
-        const double xa = x[Dim * i + a], d = xa - x_built_[Dim * i + a];
-        r2 += d * d;
-        b[a] = std::min(b[a], d);
-        b[Dim + a] = std::max(b[Dim + a], d);
-        b[2 * Dim + a] = std::min(b[2 * Dim + a], xa);
-        b[3 * Dim + a] = std::max(b[3 * Dim + a], xa);
-      }
-      const double d = std::sqrt(r2);
-      if (d > t1) { t2 = t1; t1 = d; }
-      else if (d > t2) t2 = d;
-    }
-#pragma omp critical(sph_verlet_max)
-    {
-      for (double t : {t1, t2}) {
-        if (t > d1) { d2 = d1; d1 = t; }
-        else if (t > d2) d2 = t;
-      }
-    }
-  }
-  if (cutoff <= cutoff_built_ + skin_ - d1 - d2) return true;  // rule (a)
-  // Points derived from others at build time (boundary images) stay complete
-  // only while no point has moved more than the skin (less a growth of cutoff).
-  if (bounded_displacement_ && cutoff > cutoff_built_ + skin_ - d1) return false;
-  // merge the threads' bounds into slot 0 (min/max: order-independent)
-  double* all = bounds_.data();
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t k = 0; k < groups_ * stride; ++k) {
-    const bool is_min = (k % stride) / Dim % 2 == 0;
-    double v = is_min ? inf : -inf;
-    for (int t = 0; t < threads; ++t) {
-      const double w = all[static_cast<std::size_t>(t + 1) * groups_ * stride + k];
-      v = is_min ? std::min(v, w) : std::max(v, w);
-    }
-    all[k] = v;
-  }
-  return groups_valid(cutoff, d1);
-}
-
-template <int Dim>
-bool VerletList<Dim>::groups_valid(double cutoff, double d1) const {
-  // Rule (b). A relative margin of 1e-12 R covers the rounding of the bounds.
-  const double radius = cutoff_built_ + skin_;
-  const double allowed = radius * (1.0 - 1e-12) - cutoff;  // largest admissible |D_i - D_j|
-  if (allowed < 0.0) return false;
-  const double allowed_sq = allowed * allowed, cutoff_sq = cutoff * cutoff * (1.0 + 1e-12);
-  const double* b = bounds_.data();
-  // Only groups whose build cells are within cutoff + 2 d1 can now have
-  // points closer than cutoff: look at cells up to `reach` cells away.
-  const double span = (cutoff + 2.0 * d1) / group_cell_ + 1.0 + 1e-9;
-  // A body in bulk motion keeps rule (b) valid while d1 grows; past a few
-  // cells the check costs (2 reach + 1)^Dim cells per group, more than a
-  // rebuild saves, so rebuild instead.
-  if (!(span < 5.0)) return false;
-  const long reach = static_cast<long>(span);
-  // Every group pair is checked; the answer (all pairs safe) does not depend
-  // on which thread finds a failure first.
-  bool valid = true;
-#pragma omp parallel for schedule(dynamic, 64) reduction(&& : valid)
-  for (std::size_t g = 0; g < groups_; ++g) {
-    if (!valid) continue;  // this thread already found an unsafe pair
-    long offset[Dim];
-    const double* p = b + g * stride;
-    long cell[Dim];
-    std::uint64_t key = group_key_[g];
-    for (int a = 0; a < Dim; ++a) cell[a] = static_cast<long>(key % group_cells_[a]), key /= group_cells_[a];
-    for (int a = 0; a < Dim; ++a) offset[a] = -reach;
-    while (true) {
-      bool inside = true;
-      std::uint64_t k = 0;
-      for (int a = Dim - 1; a >= 0; --a) {
-        const long c = cell[a] + offset[a];
-        inside = inside && c >= 0 && c < static_cast<long>(group_cells_[a]);
-        k = k * group_cells_[a] + static_cast<std::uint64_t>(c);
-      }
-      if (inside && k >= group_key_[g]) {
-        const std::size_t other = group_of_cell(k);
-        if (other != no_group) {
-          const double* q = b + other * stride;
-          double gap_sq = 0.0, approach_sq = 0.0;
-          for (int a = 0; a < Dim; ++a) {
-            const double gap = std::max({0.0, q[2 * Dim + a] - p[3 * Dim + a], p[2 * Dim + a] - q[3 * Dim + a]});
-            gap_sq += gap * gap;
-            const double rel = std::max(std::abs(p[a] - q[Dim + a]), std::abs(p[Dim + a] - q[a]));
-            approach_sq += rel * rel;
-          }
-          if (gap_sq < cutoff_sq && approach_sq > allowed_sq) {
-            valid = false;
-            break;
-          }
-        }
-      }
-      int a = 0;  // next offset vector
-      while (a < Dim && offset[a] == reach) offset[a++] = -reach;
-      if (a == Dim) break;
-      ++offset[a];
-    }
-  }
-  return valid;
-}
-
-template <int Dim>
-void VerletList<Dim>::assign_groups(std::size_t n, double radius) {
-  // Cells of edge group_edge * R over the build positions' bounding box; each
-  // occupied cell is one group, numbered in ascending cell key.
-  double lo[Dim], hi[Dim];
-  bounding_box<Dim>(x_built_.data(), 0, n, lo, hi);
-  const double edge = group_edge * radius;
-  group_cell_ = edge;
-  std::uint64_t* cells = group_cells_;
-  for (int a = 0; a < Dim; ++a)
-    cells[a] = edge > 0.0 ? static_cast<std::uint64_t>((hi[a] - lo[a]) / edge) + 1 : 1;
-  keys_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t key = 0;
-    for (int a = Dim - 1; a >= 0; --a) {
-      const std::uint64_t c =
-          edge > 0.0 ? std::min(cells[a] - 1, static_cast<std::uint64_t>((x_built_[Dim * i + a] - lo[a]) / edge)) : 0;
-      key = key * cells[a] + c;
-    }
-    keys_[i] = key;
-  }
-  std::uint64_t total = 1;
-  for (int a = 0; a < Dim; ++a) total = total > dense_cells_max / cells[a] ? dense_cells_max + 1 : total * cells[a];
-  const bool dense = total <= dense_cells_max;
-  const auto empty = static_cast<Index>(no_group);
-  group_key_.clear();
-  if (dense && total <= 8 * n) {
-    // a table cell -> group: mark the occupied cells, then number them in
-    // ascending key (no sort)
-    const Index occupied = empty - 1;
-    cell_group_.assign(total, empty);
-    for (std::size_t i = 0; i < n; ++i) cell_group_[keys_[i]] = occupied;
-    for (std::uint64_t k = 0; k < total; ++k)
-      if (cell_group_[k] == occupied) {
-        cell_group_[k] = static_cast<Index>(group_key_.size());
-        group_key_.push_back(k);
-      }
-  } else {
-    // sparse: the occupied keys sorted, and the table (if any) from them
-    group_key_ = keys_;
-    // on all threads where the library can (parallel_sort.hpp). Equal keys
-    // are equal integers, indistinguishable, and unique() keeps one of each:
-    // the same result for either sort and any thread count.
-    parallel_sort(group_key_.begin(), group_key_.end());
-    group_key_.erase(std::unique(group_key_.begin(), group_key_.end()), group_key_.end());
-    cell_group_.clear();
-    if (dense) {
-      cell_group_.assign(total, empty);
-      for (std::size_t g = 0; g < group_key_.size(); ++g) cell_group_[group_key_[g]] = static_cast<Index>(g);
-    }
-  }
-  groups_ = group_key_.size();
-  group_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) group_[i] = static_cast<Index>(group_of_cell(keys_[i]));
-}
 
 template <int Dim>
 void VerletList<Dim>::make_runs(std::size_t n, double edge) {
   // Greedy over the index order: a run grows while its bounding box stays
   // within `edge` on every axis (and below max_run points). Points ordered
   // along a space-filling curve give compact runs; any order is correct.
+  const double* const x_built = validity_.built_positions();
   runs_.assign(1, 0);
   double lo[Dim], hi[Dim];
   for (std::size_t i = 0; i < n; ++i) {
-    const double* xi = &x_built_[Dim * i];
+    const double* xi = &x_built[Dim * i];
     bool fits = i > runs_.back() && i - runs_.back() < max_run;
     for (int a = 0; a < Dim && fits; ++a) fits = std::max(hi[a], xi[a]) - std::min(lo[a], xi[a]) <= edge;
     if (!fits) {
@@ -354,12 +136,11 @@ void VerletList<Dim>::make_runs(std::size_t n, double edge) {
 template <int Dim>
 void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
   ++builds_;
-  built_n_ = n;
-  cutoff_built_ = cutoff;
-  x_built_.assign(x, x + Dim * n);
   const double radius = cutoff + skin_;
   const double radius_sq = radius * radius;
-  assign_groups(n, radius);
+  validity_.record_build(x, n, radius);
+  // the builder reads the validity's copy of the positions (the same values as x)
+  const double* const x_built = validity_.built_positions();
   make_runs(n, run_edge * radius);
   const std::size_t runs = runs_.size() - 1;
   // Each run's bounding box, and the kd-tree over the boxes' centres.
@@ -370,7 +151,7 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
 #pragma omp parallel for schedule(static) reduction(max : widest)
   for (std::size_t run = 0; run < runs; ++run) {
     double lo[Dim], hi[Dim], half_diagonal_sq = 0.0;
-    bounding_box<Dim>(x_built_.data(), runs_[run], runs_[run + 1], lo, hi);
+    bounding_box<Dim>(x_built, runs_[run], runs_[run + 1], lo, hi);
     for (int a = 0; a < Dim; ++a) {
       run_box_[2 * Dim * run + a] = lo[a];
       run_box_[2 * Dim * run + Dim + a] = hi[a];
@@ -427,14 +208,14 @@ void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
       const std::size_t m = mine.candidates.size();
       mine.near.resize(Dim * m);  // their coordinates by axis, contiguous
       for (std::size_t k = 0; k < m; ++k)
-        for (int a = 0; a < Dim; ++a) mine.near[a * m + k] = x_built_[Dim * mine.candidates[k] + a];
+        for (int a = 0; a < Dim; ++a) mine.near[a * m + k] = x_built[Dim * mine.candidates[k] + a];
       if (mine.remote.size() < m + 8) mine.remote.resize(2 * m + 8);
       for (std::size_t i = first; i < last; ++i) {
         if (mine.rows.size() < mine.used + m + 8) mine.rows.resize(2 * (mine.used + m + 8));
         Index* row = mine.rows.data() + mine.used;
         const auto row_i = static_cast<Index>(i);
         const auto block_end = static_cast<Index>(std::min(n, (i / HalfPairList::block + 1) * HalfPairList::block));
-        const FilteredPartners kept = filter_candidates<Dim>(vector_filter, &x_built_[Dim * i], mine.near.data(),
+        const FilteredPartners kept = filter_candidates<Dim>(vector_filter, &x_built[Dim * i], mine.near.data(),
                                                              mine.candidates.data(), m, row_i, block_end, radius_sq,
                                                              row, mine.remote.data());
         std::copy(mine.remote.begin(), mine.remote.begin() + static_cast<std::ptrdiff_t>(kept.remote),

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -205,6 +206,44 @@ TEST_CASE("Verlet list with skin never misses a pair while particles move", "[ne
   // The skin must actually save work: far fewer builds than steps.
   CHECK(rebuilds < 60);
   CHECK(rebuilds > 5);
+}
+
+TEST_CASE("Verlet validity: a bulk translation keeps the list exact (rule b), a relative move does not",
+          "[neighbour][validity]") {
+  const std::size_t n = 1500;
+  const double cutoff = 0.04, skin = 0.3 * cutoff;
+  const auto x = random_points<2>(n, 5);
+  VerletValidity<2> validity;
+  REQUIRE_FALSE(validity.valid_for(x.data(), n, cutoff));  // nothing built yet
+  validity.record_build(x.data(), n, cutoff + skin);
+  CHECK(validity.radius() == cutoff + skin);
+  CHECK(validity.valid_for(x.data(), n, cutoff));
+  CHECK_FALSE(validity.valid_for(x.data(), n - 1, cutoff));  // another point count
+  CHECK_FALSE(validity.valid_for(x.data(), n, cutoff + 1.1 * skin));  // cutoff grown past the skin
+  // every point moved by 5 skins: rule (a) (d1 + d2 = 10 skins) fails, rule (b)
+  // sees no relative displacement
+  std::vector<double> moved = x;
+  for (std::size_t i = 0; i < n; ++i) moved[2 * i] += 5.0 * skin;
+  CHECK(validity.valid_for(moved.data(), n, cutoff));
+  // unless every displacement must stay below the skin (boundary images)
+  validity.set_bounded_displacement(true);
+  CHECK_FALSE(validity.valid_for(moved.data(), n, cutoff));
+  validity.set_bounded_displacement(false);
+  // one point moved by 0.9 skin: rule (a) holds; by 1.2 skins, it is closer
+  // to its unmoved neighbours than the list guarantees
+  moved = x;
+  moved[0] += 0.9 * skin;
+  CHECK(validity.valid_for(moved.data(), n, cutoff));
+  moved[0] += 0.3 * skin;
+  CHECK_FALSE(validity.valid_for(moved.data(), n, cutoff));
+  // two points far apart moved by 0.6 skin each: rule (a) fails (1.2 skins),
+  // rule (b) sees each move by less than a skin against its neighbours
+  std::size_t far = 1;
+  while (std::hypot(x[2 * far] - x[0], x[2 * far + 1] - x[1]) < 0.5) ++far;
+  moved = x;
+  moved[0] += 0.6 * skin;
+  moved[2 * far] -= 0.6 * skin;
+  CHECK(validity.valid_for(moved.data(), n, cutoff));
 }
 
 TEST_CASE("Morton order is a permutation that keeps neighbours close and does not depend on the input order",
