@@ -4,6 +4,7 @@
 //   mu_ij = h v_ij . x_ij / (x_ij^2 + epsilon h^2),
 //   c_ij = (c_i + c_j)/2,  rho_ij = (rho_i + rho_j)/2.
 // h is the pair's symmetrised smoothing length (h_i + h_j)/2.
+// Tested against eqs. (6)-(8) written out literally (physics/tests/paper_viscosity.hpp).
 
 #include "physics/arithmetic.hpp"
 

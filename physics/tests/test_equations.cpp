@@ -1,5 +1,7 @@
 // The pair rates (eqs. 3-5) over the half list against a plain one-sided
-// double loop, their exact conservation, and their thread independence.
+// double loop written from the equations (the viscosity too: eqs. 6-8 by
+// hand, physics/tests/paper_viscosity.hpp), their exact conservation, and
+// their thread independence.
 #include <catch2/catch.hpp>
 
 #include <omp.h>
@@ -11,6 +13,7 @@
 #include "neighbour/brute_force.hpp"
 #include "physics/equations.hpp"
 #include "physics/kernel.hpp"
+#include "physics/tests/paper_viscosity.hpp"
 #include "physics/viscosity.hpp"
 
 using namespace sph;
@@ -80,7 +83,10 @@ void one_sided(const P2& p, const physics::MonaghanViscosity& visc, const physic
       const Vec x_ij = p.x[i] - p.x[j], v_ij = p.v[i] - p.v[j];
       const double r = x_ij.norm(), h = 0.5 * (p.h[i] + p.h[j]);
       const Vec grad = K::dW_dr(r, h) / r * x_ij;
-      const double Pi = visc(v_ij.dot(x_ij), r * r, h, p.sound_speed[i] + p.sound_speed[j], p.rho[i] + p.rho[j]);
+      // eqs. (6)-(8) written out by hand (paper_viscosity.hpp), not the production functor
+      const double Pi = test::paper_viscosity(p.x[i], p.x[j], p.v[i], p.v[j], p.h[i], p.h[j], p.sound_speed[i],
+                                              p.sound_speed[j], p.rho[i], p.rho[j], visc.alpha, visc.beta,
+                                              visc.epsilon);
       const double pb = options.background_pressure;
       const double pi = p.pressure[i] - pb, ri = p.rho[i], mi = p.m[i], pj = p.pressure[j] - pb, rj = p.rho[j],
                    mj = p.m[j];
