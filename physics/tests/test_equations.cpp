@@ -1,50 +1,70 @@
 // The pair rates (eqs. 3-5) over the half list against a plain one-sided
-// double loop written from the equations (the viscosity too: eqs. 6-8 by
-// hand, physics/tests/paper_viscosity.hpp), their exact conservation, and
-// their thread independence.
+// double loop written from the equations, their exact conservation, and their
+// thread independence; for every kernel (in every dimension it supports) x
+// symmetrisation (PairCases, physics/tests/pair_cases.hpp), and both kinds of
+// rows: scalar, and 8-lane where this build and CPU have them.
 #include <catch2/catch.hpp>
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 #include "neighbour/brute_force.hpp"
 #include "physics/equations.hpp"
 #include "physics/kernel.hpp"
+#include "physics/tests/pair_cases.hpp"
 #include "physics/tests/paper_viscosity.hpp"
 #include "physics/viscosity.hpp"
 
 using namespace sph;
-using P2 = physics::Particles<2>;
-using Vec = P2::Vec;
+
+/// What the tests run over: every kernel x symmetrisation (extend the lists in
+/// physics/tests/pair_cases.hpp).
+using Cases = test::PairCases;
 
 namespace {
 
-/// A jittered side x side lattice with random velocities, densities and
-/// pressures; h varies between particles so that h_ij symmetrisation is
-/// exercised. Past 512 particles the pair list has several blocks, so both
-/// local and remote pairs (neighbour/pair_list.hpp) are exercised.
-P2 cloud(unsigned seed, int side = 12) {
+/// About n particles (side^Dim) on a jittered lattice of spacing 0.1 with
+/// random velocities, densities, pressures and sound speeds; h varies by
+/// +-20 % between particles, so both symmetrisations differ from one h.
+/// Past 2048 particles the pair list has several blocks, so both local and
+/// remote pairs (neighbour/pair_list.hpp) are exercised.
+template <int Dim>
+physics::Particles<Dim> cloud(unsigned seed, std::size_t n) {
+  using Vec = typename physics::Particles<Dim>::Vec;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  P2 p;
+  const int side = static_cast<int>(std::ceil(std::pow(static_cast<double>(n), 1.0 / Dim) - 1e-9));
+  int count = 1;
+  for (int a = 0; a < Dim; ++a) count *= side;
+  physics::Particles<Dim> p;
   const double dx = 0.1;
-  for (int i = 0; i < side; ++i)
-    for (int j = 0; j < side; ++j) {
-      const Vec x(i * dx + 0.3 * dx * u(rng), j * dx + 0.3 * dx * u(rng));
-      const Vec v(u(rng), u(rng));
-      const double rho = 1.0 + 0.5 * u(rng);
-      p.push_back(x, v, rho, 1.0, 2.0 * dx * (1.0 + 0.2 * u(rng)), rho * dx * dx, 0);
-      p.pressure.back() = 1.0 + 0.5 * u(rng);
-      p.sound_speed.back() = 1.0 + 0.3 * u(rng);
+  const double cell = std::pow(dx, Dim);
+  for (int k = 0; k < count; ++k) {
+    Vec x, v;
+    for (int a = 0, rest = k; a < Dim; ++a, rest /= side) {
+      x[a] = (rest % side) * dx + 0.3 * dx * u(rng);
+      v[a] = u(rng);
     }
+    const double rho = 1.0 + 0.5 * u(rng);
+    p.push_back(x, v, rho, 1.0, 2.0 * dx * (1.0 + 0.2 * u(rng)), rho * cell, 0);
+    p.pressure.back() = 1.0 + 0.5 * u(rng);
+    p.sound_speed.back() = 1.0 + 0.3 * u(rng);
+  }
   return p;
 }
 
+template <class P>
+double h_max(const P& p) {
+  return *std::max_element(p.h.begin(), p.h.end());
+}
+
 // The pressure terms of each form written from its equation, independently of
-// physics/equations.hpp: the acceleration of i is -(momentum_i)(grad_i W_ij)
+// physics/pair_terms.hpp: the acceleration of i is -(momentum_i)(grad_i W_ij)
 // (viscosity apart) and de_i/dt gets (work_i) v_ij.grad_i W_ij.
 struct PaperTerms {  // eqs. (4)-(5) as printed
   static double momentum(double pi, double ri, double, double pj, double rj, double mj) {
@@ -69,10 +89,33 @@ struct InterfaceTerms {  // Hu & Adams: m_i dv_i/dt = -sum (V_i^2 + V_j^2) P_ij 
   }
 };
 
-template <class Terms>
-void one_sided(const P2& p, const physics::MonaghanViscosity& visc, const physics::PressureTerms& options,
-               std::vector<Vec>& dv, std::vector<double>& drho, std::vector<double>& de) {
-  using K = physics::CubicSpline<2>;
+/// dW_ij/dr of each symmetrisation, from its definition (physics/pair_terms.hpp).
+template <class Symmetrisation>
+struct PairKernel;
+template <>
+struct PairKernel<physics::MeanSmoothingLength> {  // W(r, (h_i + h_j)/2)
+  template <class K>
+  static double dW_dr(double r, double hi, double hj) {
+    return K::dW_dr(r, 0.5 * (hi + hj));
+  }
+};
+template <>
+struct PairKernel<physics::MeanKernel> {  // (W(r, h_i) + W(r, h_j))/2
+  template <class K>
+  static double dW_dr(double r, double hi, double hj) {
+    return 0.5 * (K::dW_dr(r, hi) + K::dW_dr(r, hj));
+  }
+};
+
+/// The rates of every particle from all its partners, one side at a time,
+/// with the viscosity of the paper's eqs. (6)-(8) written out by hand
+/// (paper_viscosity.hpp), not the production functor.
+template <class Case, class Terms, int Dim = Case::dim>
+void one_sided(const physics::Particles<Dim>& p, const physics::MonaghanViscosity& visc,
+               const physics::PressureTerms& options, std::vector<typename physics::Particles<Dim>::Vec>& dv,
+               std::vector<double>& drho, std::vector<double>& de) {
+  using K = typename Case::Kernel;
+  using Vec = typename physics::Particles<Dim>::Vec;
   const std::size_t n = p.size();
   dv.assign(n, Vec::Zero());
   drho.assign(n, 0.0);
@@ -82,15 +125,15 @@ void one_sided(const P2& p, const physics::MonaghanViscosity& visc, const physic
       if (i == j) continue;
       const Vec x_ij = p.x[i] - p.x[j], v_ij = p.v[i] - p.v[j];
       const double r = x_ij.norm(), h = 0.5 * (p.h[i] + p.h[j]);
-      const Vec grad = K::dW_dr(r, h) / r * x_ij;
-      // eqs. (6)-(8) written out by hand (paper_viscosity.hpp), not the production functor
+      if (r >= K::support * std::max(p.h[i], p.h[j])) continue;  // both kernels are 0 there
+      const Vec grad = PairKernel<typename Case::Symmetrisation>::template dW_dr<K>(r, p.h[i], p.h[j]) / r * x_ij;
       const double Pi = test::paper_viscosity(p.x[i], p.x[j], p.v[i], p.v[j], p.h[i], p.h[j], p.sound_speed[i],
                                               p.sound_speed[j], p.rho[i], p.rho[j], visc.alpha, visc.beta,
                                               visc.epsilon);
       const double pb = options.background_pressure;
       const double pi = p.pressure[i] - pb, ri = p.rho[i], mi = p.m[i], pj = p.pressure[j] - pb, rj = p.rho[j],
                    mj = p.m[j];
-      // Monaghan (2000): R = eps |P|/rho^2 in tension, (R_i + R_j) (W(r)/W(dp))^n
+      // Monaghan (2000): R = eps |P|/rho^2 in tension, (R_i + R_j) (W(r, h_ij)/W(dp, h_ij))^n
       const auto& as = options.artificial_stress;
       const double Ri = pi < 0 ? as.epsilon * -pi / (ri * ri) : 0.0, Rj = pj < 0 ? as.epsilon * -pj / (rj * rj) : 0.0;
       const double fn = std::pow(K::W(r, h) / K::W(as.spacing_over_h * h, h), as.exponent);
@@ -101,70 +144,76 @@ void one_sided(const P2& p, const physics::MonaghanViscosity& visc, const physic
 }
 
 /// The pair rates' two kinds of rows: the scalar ones, and the 8-lane ones
-/// where this build and CPU have them (physics/pair_rows_avx512.cpp).
+/// where this build and CPU have them (physics/pair_rows_avx512.cpp; 2D only).
+template <int Dim>
 std::vector<bool> row_kinds() {
-  if (physics::has_vector_rows<2, physics::MonaghanViscosity>() && physics::vector_rows_supported()) return {false, true};
-  WARN("the 8-lane (AVX-512) pair rows are not available here: only the scalar rows are tested");
+  if (physics::has_vector_rows<Dim, physics::MonaghanViscosity>() && physics::vector_rows_supported())
+    return {false, true};
+  if (Dim == 2) WARN("the 8-lane (AVX-512) pair rows are not available here: only the scalar rows are tested");
   return {false};
 }
 
-template <class Form, class Terms>
-void check_form(const physics::PressureTerms& options, int side, bool vectorised);
-template <class Form, class Terms>
-void check_form(const physics::PressureTerms& options = {}, int side = 12) {
-  for (const bool vectorised : row_kinds()) check_form<Form, Terms>(options, side, vectorised);
-}
+template <class Case, class Form>
+using Rates = physics::PairRates<Case::dim, typename Case::Kernel, physics::MonaghanViscosity, Form,
+                                 typename Case::Symmetrisation>;
 
-template <class Form, class Terms>
-void check_form(const physics::PressureTerms& options, int side, bool vectorised) {
-  INFO((vectorised ? "8-lane rows" : "scalar rows"));
-  P2 p = cloud(5, side);
-  double h_max = 0;
-  for (double h : p.h) h_max = std::max(h_max, h);
+/// Both kinds of rows against the one-sided loop, and exact conservation.
+template <class Case, class Form, class Terms>
+void check_form(const physics::PressureTerms& options = {}, std::size_t n = 144) {
+  constexpr int Dim = Case::dim;
+  using Vec = typename physics::Particles<Dim>::Vec;
+  INFO(Case::name() << ", " << test::type_name<Form>());
+  const physics::Particles<Dim> initial = cloud<Dim>(5, n);
   // radius 2 h_max: the pairs beyond 2 max(h_i, h_j) are skin pairs
-  const auto pairs = neighbour::brute_force_pairs<2>(p.x[0].data(), p.size(), 2.0 * h_max);
-  if (side > 30) REQUIRE(pairs.remote_pairs() > 0);
+  const auto pairs = neighbour::brute_force_pairs<Dim>(initial.x[0].data(), initial.size(), 2.0 * h_max(initial));
+  if (n > neighbour::HalfPairList::block) REQUIRE(pairs.remote_pairs() > 0);
   const physics::MonaghanViscosity visc{1.0, 0.5, 0.01};
-  physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity, Form> rates;
-  rates.set_vectorised(vectorised);
-  REQUIRE(rates.vectorised() == vectorised);
-  rates.compute(p, pairs, visc, options);
-
   std::vector<Vec> dv;
   std::vector<double> drho, de;
-  one_sided<Terms>(p, visc, options, dv, drho, de);
+  one_sided<Case, Terms>(initial, visc, options, dv, drho, de);
   double scale_v = 0, scale_rho = 0, scale_e = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = 0; i < initial.size(); ++i) {
     scale_v = std::max(scale_v, dv[i].norm());
     scale_rho = std::max(scale_rho, std::abs(drho[i]));
     scale_e = std::max(scale_e, std::abs(de[i]));
   }
   REQUIRE(scale_v > 0.1);
   REQUIRE(scale_e > 0.01);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    REQUIRE((p.dv_dt[i] - dv[i]).norm() < 1e-12 * scale_v);
-    REQUIRE(std::abs(p.drho_dt[i] - drho[i]) < 1e-12 * scale_rho);
-    REQUIRE(std::abs(p.de_dt[i] - de[i]) < 1e-12 * scale_e);
-  }
 
-  // Exact conservation: sum m dv/dt = 0 and d/dt sum m (e + v^2/2) = 0.
-  Vec momentum_rate = Vec::Zero();
-  double energy_rate = 0, energy_scale = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    momentum_rate += p.m[i] * p.dv_dt[i];
-    energy_rate += p.m[i] * (p.v[i].dot(p.dv_dt[i]) + p.de_dt[i]);
-    energy_scale += p.m[i] * std::abs(p.de_dt[i]);
+  for (const bool vectorised : row_kinds<Dim>()) {
+    INFO((vectorised ? "8-lane rows" : "scalar rows"));
+    physics::Particles<Dim> p = initial;
+    Rates<Case, Form> rates;
+    rates.set_vectorised(vectorised);
+    REQUIRE(rates.vectorised() == vectorised);
+    rates.compute(p, pairs, visc, options);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      REQUIRE((p.dv_dt[i] - dv[i]).norm() < 1e-12 * scale_v);
+      REQUIRE(std::abs(p.drho_dt[i] - drho[i]) < 1e-12 * scale_rho);
+      REQUIRE(std::abs(p.de_dt[i] - de[i]) < 1e-12 * scale_e);
+    }
+
+    // Exact conservation: sum m dv/dt = 0 and d/dt sum m (e + v^2/2) = 0.
+    Vec momentum_rate = Vec::Zero();
+    double energy_rate = 0, energy_scale = 0, momentum_scale = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      momentum_rate += p.m[i] * p.dv_dt[i];
+      momentum_scale += p.m[i] * p.dv_dt[i].norm();
+      energy_rate += p.m[i] * (p.v[i].dot(p.dv_dt[i]) + p.de_dt[i]);
+      energy_scale += p.m[i] * std::abs(p.de_dt[i]);
+    }
+    CHECK(momentum_rate.norm() < 1e-14 * momentum_scale);
+    CHECK(std::abs(energy_rate) < 1e-13 * energy_scale);
   }
-  CHECK(momentum_rate.norm() < 1e-14 * scale_v);
-  CHECK(std::abs(energy_rate) < 1e-13 * energy_scale);
 }
 
 }  // namespace
 
-TEST_CASE("pair rates equal a one-sided double loop and conserve momentum and energy", "[physics][equations]") {
-  SECTION("paper form, eqs. (4)-(5) as printed") { check_form<physics::PaperForm, PaperTerms>(); }
-  SECTION("volume form") { check_form<physics::VolumeForm, VolumeTerms>(); }
-  SECTION("interface form (Hu & Adams)") { check_form<physics::InterfaceForm, InterfaceTerms>(); }
+TEMPLATE_LIST_TEST_CASE("pair rates equal a one-sided double loop and conserve momentum and energy",
+                        "[physics][equations]", Cases) {
+  SECTION("paper form, eqs. (4)-(5) as printed") { check_form<TestType, physics::PaperForm, PaperTerms>(); }
+  SECTION("volume form") { check_form<TestType, physics::VolumeForm, VolumeTerms>(); }
+  SECTION("interface form (Hu & Adams)") { check_form<TestType, physics::InterfaceForm, InterfaceTerms>(); }
   // Pressures in the cloud are 0.5..1.5: a background of 1.1 puts part of it in
   // tension, where the artificial stress acts.
   physics::PressureTerms tension;
@@ -172,26 +221,30 @@ TEST_CASE("pair rates equal a one-sided double loop and conserve momentum and en
   tension.artificial_stress.epsilon = 0.3;
   tension.artificial_stress.exponent = 3;
   SECTION("paper form with background pressure and artificial stress") {
-    check_form<physics::PaperForm, PaperTerms>(tension);
+    check_form<TestType, physics::PaperForm, PaperTerms>(tension);
   }
   SECTION("volume form with background pressure and artificial stress") {
-    check_form<physics::VolumeForm, VolumeTerms>(tension);
+    check_form<TestType, physics::VolumeForm, VolumeTerms>(tension);
   }
   SECTION("interface form with background pressure and artificial stress") {
-    check_form<physics::InterfaceForm, InterfaceTerms>(tension);
+    check_form<TestType, physics::InterfaceForm, InterfaceTerms>(tension);
   }
-  SECTION("volume form with artificial stress over 1 600 particles (four blocks: local and remote pairs)") {
-    check_form<physics::VolumeForm, VolumeTerms>(tension, 64);
+  SECTION("volume form with artificial stress over ~4 000 particles (two blocks: local and remote pairs)") {
+    check_form<TestType, physics::VolumeForm, VolumeTerms>(tension, 4000);
   }
 }
 
-TEST_CASE("pair rates are bitwise the same on 1 and 2 threads", "[physics][equations][threads]") {
-  for (const bool vectorised : row_kinds()) {
+TEMPLATE_LIST_TEST_CASE("pair rates are bitwise the same on 1 and 2 threads", "[physics][equations][threads]",
+                        Cases) {
+  constexpr int Dim = TestType::dim;
+  using Vec = typename physics::Particles<Dim>::Vec;
+  INFO(TestType::name());
+  for (const bool vectorised : row_kinds<Dim>()) {
     INFO((vectorised ? "8-lane rows" : "scalar rows"));
-    P2 a = cloud(9, 64), b = cloud(9, 64);  // several blocks of the list
-    const auto pairs = neighbour::brute_force_pairs<2>(a.x[0].data(), a.size(), 0.3);
+    physics::Particles<Dim> a = cloud<Dim>(9, 4000), b = a;  // several blocks of the list
+    const auto pairs = neighbour::brute_force_pairs<Dim>(a.x[0].data(), a.size(), 2.0 * h_max(a));
     REQUIRE(pairs.remote_pairs() > 0);
-    physics::PairRates<2, physics::CubicSpline<2>, physics::MonaghanViscosity> rates;
+    Rates<TestType, physics::VolumeForm> rates;
     rates.set_vectorised(vectorised);
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
@@ -205,18 +258,20 @@ TEST_CASE("pair rates are bitwise the same on 1 and 2 threads", "[physics][equat
   }
 }
 
-namespace {
-
-/// The 8-lane rows against the scalar rows for one choice of kernel and
-/// symmetrisation, on a cloud with unequal h, tension and skin pairs.
-template <class Kernel, class Symmetrisation>
-void check_rows_agree() {
-  P2 scalar = cloud(13, 64), vector = cloud(13, 64);
-  const auto pairs = neighbour::brute_force_pairs<2>(scalar.x[0].data(), scalar.size(), 0.3);
+TEMPLATE_LIST_TEST_CASE("8-lane pair rows agree with the scalar rows", "[physics][equations]", Cases) {
+  constexpr int Dim = TestType::dim;
+  INFO(TestType::name());
+  if (row_kinds<Dim>().size() < 2) {
+    SUCCEED("no 8-lane rows for this dimension in this build and CPU");
+    return;
+  }
+  // a cloud with unequal h, tension and skin pairs
+  physics::Particles<Dim> scalar = cloud<Dim>(13, 4000), vector = scalar;
+  const auto pairs = neighbour::brute_force_pairs<Dim>(scalar.x[0].data(), scalar.size(), 2.0 * h_max(scalar));
   physics::PressureTerms tension;
   tension.background_pressure = 1.1;
   tension.artificial_stress.epsilon = 0.3;
-  physics::PairRates<2, Kernel, physics::MonaghanViscosity, physics::VolumeForm, Symmetrisation> rates;
+  Rates<TestType, physics::VolumeForm> rates;
   rates.set_vectorised(false);
   rates.compute(scalar, pairs, physics::MonaghanViscosity{}, tension);
   rates.set_vectorised(true);
@@ -234,14 +289,4 @@ void check_rows_agree() {
     REQUIRE(std::abs(vector.drho_dt[i] - scalar.drho_dt[i]) < 1e-13 * scale_rho);
     REQUIRE(std::abs(vector.de_dt[i] - scalar.de_dt[i]) < 1e-13 * scale_e);
   }
-}
-
-}  // namespace
-
-TEST_CASE("8-lane pair rows agree with the scalar rows for every 2D kernel and symmetrisation", "[physics][equations]") {
-  if (row_kinds().size() < 2) return;  // warned: not available here
-  SECTION("cubic spline, mean h") { check_rows_agree<physics::CubicSpline<2>, physics::MeanSmoothingLength>(); }
-  SECTION("cubic spline, mean kernel") { check_rows_agree<physics::CubicSpline<2>, physics::MeanKernel>(); }
-  SECTION("Wendland C2, mean h") { check_rows_agree<physics::WendlandC2<2>, physics::MeanSmoothingLength>(); }
-  SECTION("Wendland C2, mean kernel") { check_rows_agree<physics::WendlandC2<2>, physics::MeanKernel>(); }
 }
