@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The front door. On a fresh Debian 12 machine, as root:
 #   ./build.sh run    install packages, build, run the default case (Cu/Al impact) on 2 threads
-#   ./build.sh test   install packages, build, run the whole test suite (ctest)
+#   ./build.sh test   install packages, build, run the whole test suite (ctest); then build the tests
+#                     that depend on the AVX-512 switch once more with -DSPH_AVX512=OFF and run them
 #   ./build.sh validate   ... and the opt-in validation reports (reports/)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -28,6 +29,19 @@ build() {
   cmake --build build -j"$(nproc)"
 }
 
+# SPH_AVX512 decides whether the 8-lane list filter and pair rows exist; a CPU
+# without AVX-512 runs the scalar ones, which the default tree tests too, but
+# only a tree built with it OFF tests that build. Its tests are the ones that
+# run the switched code: neighbour, physics and the driver's run tests. Not
+# the validation tests: a second full tree would add as much build time again
+# as the first (6m42s of CPU; these three 4m14s), and the suite must stay
+# within 15 minutes on 2 cores (measurements: perf/README.md, "Test suite").
+noavx512_targets=(test_neighbour test_physics test_driver)
+build_noavx512() {
+  cmake -S . -B build-noavx512 -DCMAKE_BUILD_TYPE=Release -DSPH_AVX512=OFF
+  cmake --build build-noavx512 -j"$(nproc)" --target "${noavx512_targets[@]}"
+}
+
 case "${1:-}" in
   run)
     install_packages
@@ -39,6 +53,11 @@ case "${1:-}" in
     install_packages
     build
     ctest --test-dir build --output-on-failure -j2
+    build_noavx512
+    # The executables not built in this tree leave a placeholder test each
+    # (<target>_NOT_BUILT-...): skipped. The three built ones registered their
+    # tests at build time, or the build above failed.
+    ctest --test-dir build-noavx512 --output-on-failure -j2 --no-tests=error -E '_NOT_BUILT-'
     ;;
   validate)
     install_packages
