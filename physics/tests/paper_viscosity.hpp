@@ -17,9 +17,9 @@ double paper_viscosity(const Vec& x_i, const Vec& x_j, const Vec& v_i, const Vec
   const double v_dot_x = v_ij.dot(x_ij);
   if (!(v_dot_x < 0.0)) return 0.0;  // (6), "otherwise": receding or moving apart sideways
   const double h = (h_i + h_j) / 2.0;
-  const double mu = h * v_dot_x / (x_ij.dot(x_ij) + epsilon * h * h);  // (7)
+  const double mu = h * v_dot_x / (x_ij.dot(x_ij) + epsilon * h * h);         // (7)
   const double c_mean = (c_i + c_j) / 2.0, rho_mean = (rho_i + rho_j) / 2.0;  // (8)
-  return (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;  // (6)
+  return (-alpha * c_mean * mu + beta * mu * mu) / rho_mean;                  // (6)
 }
 
 }  // namespace sph::test
