@@ -26,10 +26,8 @@ struct HalfPairList {
   /// later block, as j > i) follow. A pair loop that gives each block to one
   /// thread can add a local pair's j-side term straight into j; only remote
   /// pairs need a slot of their own. The blocks do not depend on the number of
-  /// threads, so neither does any sum taken this way. Cu/Al benchmark on 2
-  /// threads (8 blocks of 2048), best of 6 interleaved runs in cycles/s:
-  /// block 512 254, 1024 283, 2048 304, 4096 313, 8192 270; 2048 had the
-  /// better typical runs (4096: 4 blocks to balance between 2 threads).
+  /// threads, so neither does any sum taken this way. (The size was measured:
+  /// perf/README.md, "Figures behind constants in the code".)
   static constexpr std::size_t block = 2048;
   std::vector<std::size_t> local_end;     ///< n: end of row i's local partners
   std::vector<std::size_t> remote_begin;  ///< n+1: remote slot of row i's first remote pair

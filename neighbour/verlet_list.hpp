@@ -68,8 +68,8 @@ class VerletList {
   /// bounding box is at most run_edge x R on every axis (at most max_run
   /// points), puts the runs' box centres in the kd-tree, finds for each run
   /// the runs whose boxes are closer than R, and filters their points per
-  /// point. Cu/Al benchmark on 2 threads, cycles/s: edge 0.5 264-266, 0.75
-  /// 267-278, 1.0 289-308, 1.5 (128 points) 290-300, 2.0 (128) 278.
+  /// point. (Edge and size were measured: perf/README.md, "Figures behind
+  /// constants in the code".)
   static constexpr double run_edge = 1.0;
   static constexpr std::size_t max_run = 64;
 

@@ -15,10 +15,8 @@ namespace sph::output {
 //  * field data: "TimeValue" (1 Float64, frame.time) and "CYCLE" (1 Int32,
 //    frame.step), which ParaView uses as the time of the data set.
 // Encoding: inline binary, LZ4-compressed (no appended section: ParaView 5.11
-// on Debian 12 rejects VTK 9.1's appended files). LZ4 rather than zlib: a
-// 16 272-particle Cu/Al snapshot takes 13 ms instead of 35 ms (zlib level 1)
-// at the same minute, for files 35 % larger; with the 8-lane pair rows a zlib
-// snapshot cost ~9 cycles and the deck's output +18 % of the run (+4 % now).  The file is written
+// on Debian 12 rejects VTK 9.1's appended files). LZ4 rather than zlib: faster
+// to write, for larger files (perf/README.md). The file is written
 // atomically (atomic_file.hpp).
 // Throws std::invalid_argument for a malformed frame (dim not 1..3, null data,
 // components not 1..3, empty or repeated array names, step not an int) and

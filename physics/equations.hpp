@@ -155,9 +155,8 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       volume_[k] = p.m[k] / p.rho[k];
       inv_h_[k] = 1.0 / p.h[k];
     }
-    // The block scheme is written out here and in physics/density.hpp: as a
-    // shared helper taking the row as a lambda it cost 6 % more instructions
-    // in this loop (callgrind, Cu/Al deck).
+    // The block scheme is written out here and in physics/density.hpp: a
+    // shared helper taking the row as a lambda was slower (perf/README.md).
     // Phase 1: blocks of rows, those with the most pairs first, so that the
     // threads finish together (any order gives the same sums).
 #pragma omp for schedule(dynamic, 1)

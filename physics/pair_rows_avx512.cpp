@@ -36,9 +36,8 @@ namespace {
 
 using simd::D8;
 
-/// field[stride * j] for the 8 partners j of `index`, by 8 scalar loads (a
-/// little faster than vgatherdpd on this Zen CPU, measured with
-/// sph_pair_benchmark).
+/// field[stride * j] for the 8 partners j of `index`, by 8 scalar loads
+/// (faster than vgatherdpd on this CPU: perf/README.md).
 D8 gather(const double* field, __m256i index_times_stride) {
   alignas(32) int j[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(j), index_times_stride);
