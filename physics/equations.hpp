@@ -155,9 +155,8 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       volume_[k] = p.m[k] / p.rho[k];
       inv_h_[k] = 1.0 / p.h[k];
     }
-    // The block scheme is written out here and in physics/density.hpp: as a
-    // shared helper taking the row as a lambda it cost 6 % more instructions
-    // in this loop (callgrind, Cu/Al deck).
+    // The block scheme is written out here and in physics/density.hpp: a
+    // shared helper taking the row as a lambda was slower (perf/README.md).
     // Phase 1: blocks of rows, those with the most pairs first, so that the
     // threads finish together (any order gives the same sums).
 #pragma omp for schedule(dynamic, 1)
@@ -178,9 +177,9 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
     for (std::size_t j = 0; j < n; ++j) {
       Terms sum = accumulated_[j];
       for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) sum.add(slots_[col_slot[k]]);
-      p.dv_dt[j] = Eigen::Map<const Vec>(sum.a);
-      p.drho_dt[j] = p.rho[j] * sum.b;
-      p.de_dt[j] = sum.c;
+      p.dv_dt[j] = Eigen::Map<const Vec>(sum.acceleration);
+      p.drho_dt[j] = p.rho[j] * sum.density_rate_over_rho;
+      p.de_dt[j] = sum.energy_rate;
     }
   }
 }
