@@ -162,7 +162,7 @@ template <class Case, class Form, class Terms>
 void check_form(const physics::PressureTerms& options = {}, std::size_t n = 144) {
   constexpr int Dim = Case::dim;
   using Vec = typename physics::Particles<Dim>::Vec;
-  INFO(Case::name() << ", " << test::type_name<Form>());
+  INFO(Case::name() << ", formulation " << Form::choice.name);
   const physics::Particles<Dim> initial = cloud<Dim>(5, n);
   // radius 2 h_max: the pairs beyond 2 max(h_i, h_j) are skin pairs
   const auto pairs = neighbour::brute_force_pairs<Dim>(initial.x[0].data(), initial.size(), 2.0 * h_max(initial));
