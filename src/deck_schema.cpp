@@ -121,6 +121,11 @@ std::vector<KeySpec> declare_keys() {
           .by_default("[]")
           .range(above(0))
           .doc("extra snapshot times (e.g. the paper's figure times)"),
+      key("output", "max_snapshots", T::integer)
+          .by_default("100000")
+          .range(at_least(1))
+          .doc("the most snapshots a run may write: an interval that would write more (end_time / interval) is refused "
+               "(each snapshot also ends a step there, so a tiny interval would crawl)"),
 
       key("body_force", "gravity", T::vector, Q::acceleration)
           .by_default("0")
@@ -304,6 +309,14 @@ std::vector<TableRule> declare_rules() {
          for (double c : e.numbers("normal")) len += c * c;
          if (len > 0.0) return std::nullopt;
          return show_number(std::sqrt(len));
+       }},
+      {"output", nullptr, nullptr, "interval", "at least end_time / output.max_snapshots",
+       [](const Entry& e, const Deck& d) -> Got {
+         if (!e.has("interval")) return std::nullopt;  // the default, end_time / 20
+         const double snapshots = d.end_time / e.number("interval");
+         if (snapshots <= static_cast<double>(e.integer("max_snapshots"))) return std::nullopt;
+         return show_number(e.number("interval")) + " s, which would write " + show_number(snapshots) +
+                " snapshots; raise output.max_snapshots to mean it";
        }},
       {"boundary", "type", "periodic", "upper", "> lower",
        [](const Entry& e, const Deck&) -> Got {

@@ -16,6 +16,7 @@
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
+#include "src/output_schedule.hpp"
 #include "src/setup.hpp"
 #include "src/snapshot.hpp"
 
@@ -200,8 +201,9 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
 
   auto write_snapshot = [&] {
     const double t0 = omp_get_wtime();
-    char name[64];
-    std::snprintf(name, sizeof name, "%s_%06zu.vtu", stem.c_str(), result.snapshots.size());
+    // the series' names in full, however long the deck's name
+    const std::string index = std::to_string(result.snapshots.size());
+    const std::string name = stem + "_" + std::string(index.size() < 6 ? 6 - index.size() : 0, '0') + index + ".vtu";
     output::write_vtu(dir / name, frame_of(p_, time_, step_));
     series->add(time_, name);
     result.snapshots.push_back(dir / name);
@@ -209,25 +211,15 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   };
 
   result.start = physics::totals(p_);
-  int next_output = 1;
-  const double end = plan_.end_time;
-  const double eps = 1e-12 * end;
-  std::vector<double> extra_times = plan_.output_times;
-  std::sort(extra_times.begin(), extra_times.end());
-  std::size_t next_extra = 0;
-  while (next_extra < extra_times.size() && extra_times[next_extra] <= eps) ++next_extra;
+  OutputSchedule schedule(plan_.end_time, plan_.output_interval, plan_.output_times);
   try {
     if (snapshots) write_snapshot();
-    while (time_ < end - eps && step_ < max_steps) {
-      double next_time = std::min(end, next_output * plan_.output_interval);
-      if (next_extra < extra_times.size()) next_time = std::min(next_time, extra_times[next_extra]);
-      double dt = time_step();
-      if (time_ + dt > next_time - eps) dt = next_time - time_;
+    while (!schedule.finished(time_) && step_ < max_steps) {
+      const double dt = schedule.step(time_, time_step());
       advance(dt);
-      if (time_ >= next_time - eps) {
+      if (schedule.due(time_, dt)) {
         if (snapshots) write_snapshot();
-        while (next_output * plan_.output_interval <= time_ + eps) ++next_output;
-        while (next_extra < extra_times.size() && extra_times[next_extra] <= time_ + eps) ++next_extra;
+        schedule.passed(time_, dt);
       }
       if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
         std::cout << "step " << step_ << "  t = " << time_ << "  dt = " << dt << "  pairs "
