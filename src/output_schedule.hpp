@@ -56,7 +56,7 @@ class OutputSchedule {
     // counts are no longer whole numbers and the interval's outputs end
     double k = std::max(next_output_, std::floor(reached / interval_));
     while (k < kLargestCount && k * interval_ <= reached) k += 1.0;
-    while (k > next_output_ && (k - 1.0) * interval_ > reached) k -= 1.0;
+    while (k > next_output_ && k < kLargestCount && (k - 1.0) * interval_ > reached) k -= 1.0;
     next_output_ = k;
     while (next_extra_ < extra_.size() && extra_[next_extra_] <= reached) ++next_extra_;
   }

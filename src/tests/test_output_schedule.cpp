@@ -51,9 +51,14 @@ TEST_CASE("an output interval far below the step jumps to the next output at onc
   schedule.passed(0.75, 1e-3);
   CHECK(schedule.next() > 0.75);
   // past 2^53 intervals the counts are not whole numbers: the interval's outputs end at end_time
-  driver::OutputSchedule tiny(1.0, 1e-300, {});
-  tiny.passed(0.5, 1e-3);
-  CHECK(tiny.next() == 1.0);
+  for (double interval : {1e-300, 3e-300, 7e-301, 1e-200, 1e-17}) {
+    INFO("interval " << interval);
+    for (double at : {0.5, 0.7, 1.5 - 1e-9}) {
+      driver::OutputSchedule tiny(2.0, interval, {});
+      tiny.passed(at, 1e-3);  // finishes (k - 1 == k past 2^53 must not loop)
+      CHECK(tiny.next() == 2.0);
+    }
+  }
 }
 
 TEST_CASE("a deck whose interval would write more snapshots than output.max_snapshots is refused", "[deck][schedule]") {
