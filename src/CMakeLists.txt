@@ -7,6 +7,23 @@ add_executable(sph main.cpp)
 target_link_libraries(sph PRIVATE sph_driver CLI11::CLI11)
 
 if(BUILD_TESTING)
+  # The documented exit codes of the command line (README, sph --help).
+  function(sph_exit_code_test name code)
+    add_test(NAME sph_exits_${code}_${name} COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq ${code}"
+             $<TARGET_FILE:sph> ${ARGN})
+  endfunction()
+  sph_exit_code_test(help 0 --help)
+  sph_exit_code_test(keys 0 keys)
+  sph_exit_code_test(no_subcommand 2)
+  sph_exit_code_test(unknown_option 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --bogus)
+  sph_exit_code_test(threads_not_a_number 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --threads two)
+  sph_exit_code_test(missing_deck_file 2 run ${PROJECT_SOURCE_DIR}/cases/no_such_deck.toml)
+  sph_exit_code_test(bad_deck_value 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.courant=-1)
+  sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
+endif()
+
+if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

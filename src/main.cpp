@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "sph: a shared-memory SPH hydrocode (Buruchenko 2002 method and test cases).\n"
       "Decks are TOML files; values are SI unless written as \"value unit\" strings."};
+  app.footer(
+      "Exit codes: 0 done (also --help); 1 an input/output or system error (the message says which);\n"
+      "2 bad input: a deck that cannot be run (file:line: key: what is allowed) or bad arguments;\n"
+      "3 the run stopped on a non-physical state (step, particle, field; what was written stays valid).");
   app.require_subcommand(1);
 
   std::string deck_file;
@@ -35,7 +39,14 @@ int main(int argc, char** argv) {
       "keys", "list every deck key: unit, default (or derived rule), range or allowed choices (with their "
               "dimensions), the variant it applies to, and meaning");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {  // bad arguments are bad input: exit 2, not CLI11's own 1xx codes
+    app.exit(e);
+    return 2;
+  }
 
   if (keys->parsed()) {
     std::cout << describe_deck_keys();
