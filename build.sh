@@ -34,9 +34,9 @@ build() {
 # only a tree built with it OFF tests that build. Its tests are the ones that
 # run the switched code: neighbour, physics and the driver's run tests. Not
 # the validation tests: a second full tree would add as much build time again
-# as the first (6m42s of CPU; these three 4m14s), and the suite must stay
+# as the first (6m42s of CPU; these three 4m14s; sph for its exit-code tests), and the suite must stay
 # within 15 minutes on 2 cores (measurements: perf/README.md, "Test suite").
-noavx512_targets=(test_neighbour test_physics test_driver)
+noavx512_targets=(test_neighbour test_physics test_driver sph)
 build_noavx512() {
   cmake -S . -B build-noavx512 -DCMAKE_BUILD_TYPE=Release -DSPH_AVX512=OFF
   cmake --build build-noavx512 -j"$(nproc)" --target "${noavx512_targets[@]}"
@@ -55,7 +55,7 @@ case "${1:-}" in
     ctest --test-dir build --output-on-failure -j2
     build_noavx512
     # The executables not built in this tree leave a placeholder test each
-    # (<target>_NOT_BUILT-...): skipped. The three built ones registered their
+    # (<target>_NOT_BUILT-...): skipped. The four built ones registered their
     # tests at build time, or the build above failed.
     ctest --test-dir build-noavx512 --output-on-failure -j2 --no-tests=error -E '_NOT_BUILT-'
     ;;
