@@ -641,6 +641,9 @@ std::string ResolvedKey::path() const {
 
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   Source src{file.string(), {}, {}, false};
+  std::error_code status;
+  if (std::filesystem::exists(file, status) && !std::filesystem::is_regular_file(file, status))
+    throw DeckError(src.file + ": not a regular file (a folder or a device cannot be a deck): give the deck's .toml file");
   std::ifstream in(file);
   if (!in) throw DeckError(src.file + ": cannot read the deck (no such file, or not readable)");
   for (std::string line; std::getline(in, line);) src.lines.push_back(line);

@@ -1,5 +1,7 @@
 #include "src/deck_schema.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -286,6 +288,7 @@ std::vector<KeySpec> declare_keys() {
           .doc("initial density"),
       key("block", "specific_internal_energy", T::number, Q::specific_energy)
           .by_default("0")
+          .range(at_least(0, "(a negative energy gives a negative gas pressure)"))
           .doc("initial specific internal energy e"),
       key("block", "velocity", T::vector, Q::velocity).by_default("0").doc("initial velocity, one value per dimension"),
       key("block", "hydrostatic", T::boolean)
@@ -298,6 +301,18 @@ std::vector<KeySpec> declare_keys() {
           .when("shape", "lattice")
           .doc("hydrostatic: where the density is `density`"),
   };
+}
+
+/// Bytes a particle takes in a run, with margin: the table (about 25 doubles in
+/// 2D), the pair rates' per-particle factors and accumulators, and its share of
+/// the neighbour list and the images.
+constexpr double kBytesPerParticle = 1024.0;
+
+/// How many particles this machine's physical memory holds at kBytesPerParticle.
+double particle_ceiling() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  const double memory = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 64e9;
+  return memory / kBytesPerParticle;
 }
 
 std::vector<TableRule> declare_rules() {
@@ -317,6 +332,16 @@ std::vector<TableRule> declare_rules() {
          if (snapshots <= static_cast<double>(e.integer("max_snapshots"))) return std::nullopt;
          return show_number(e.number("interval")) + " s, which would write " + show_number(snapshots) +
                 " snapshots; raise output.max_snapshots to mean it";
+       }},
+      {"block", "shape", "lattice", "count", "a lattice this machine's memory can hold",
+       [](const Entry& e, const Deck&) -> Got {
+         double particles = 1.0;  // in double: a product of longs can overflow
+         for (long c : e.integers("count")) particles *= static_cast<double>(c);
+         const double ceiling = particle_ceiling();
+         if (particles <= ceiling) return std::nullopt;
+         return show_number(particles) + " particles, about " + show_number(particles * kBytesPerParticle / 1e9) +
+                " GB at ~" + show_number(kBytesPerParticle) + " bytes a particle, against " +
+                show_number(ceiling) + " that fit in this machine's memory";
        }},
       {"boundary", "type", "periodic", "upper", "> lower",
        [](const Entry& e, const Deck&) -> Got {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "src/deck.hpp"
 #include "src/output_schedule.hpp"
@@ -96,4 +97,27 @@ TEST_CASE("the snapshots of a deck with a long file name keep distinct full name
     }
   CHECK(vtu == 5);  // the initial state and one per (clipped) step
   CHECK(fs::exists(*options.out / (stem + "_000004.vtu")));
+}
+
+TEST_CASE("decks that cannot mean what they say are refused before any step", "[deck][guards]") {
+  const fs::path sod = SPH_SOURCE_DIR "/cases/sod.toml";
+  const fs::path impact = SPH_SOURCE_DIR "/cases/cu_al_impact.toml";
+  auto refusal = [](const fs::path& deck, const std::vector<std::string>& overrides) {
+    try {
+      driver::load_deck(deck, overrides);
+    } catch (const driver::DeckError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // a negative initial internal energy (it ran to absurd densities)
+  CHECK_THAT(refusal(sod, {"block.0.specific_internal_energy=-1"}),
+             Catch::Contains("--set block.0.specific_internal_energy: must be >= 0"));
+  // counts whose product overflows a long (it gave a silently empty block) or exceeds the memory
+  CHECK_THAT(refusal(impact, {"block.0.count=[3000000000, 3000000000]"}),
+             Catch::Contains("block.0.count: must be a lattice this machine's memory can hold (got 9e+18 particles"));
+  CHECK_THAT(refusal(impact, {"block.1.count=[100000, 100000]"}), Catch::Contains("GB"));
+  CHECK(refusal(impact, {"block.1.count=[600, 30]"}) == "accepted");
+  // a folder given as the deck
+  CHECK_THAT(refusal(SPH_SOURCE_DIR "/cases", {}), Catch::Contains("not a regular file"));
 }
