@@ -6,7 +6,10 @@
 // loop, std::variant alternatives for the run-time ones), so the deck's allowed
 // values, `sph keys`, the dispatch and the instantiations all come from one
 // list (src/registry.hpp). Knows nothing else.
+#include <stdexcept>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <type_traits>
 #include <variant>
 
@@ -69,6 +72,14 @@ bool dispatch_choice(std::string_view name, F&& f) {
     }
   });
   return found;
+}
+
+/// dispatch_choice for a name the deck has already checked against the
+/// registry: one that no type of the list has is a defect, not bad input.
+template <class List, class F>
+void dispatch_registered(const std::string& name, F&& f) {
+  if (!dispatch_choice<List>(name, std::forward<F>(f)))
+    throw std::logic_error("'" + name + "' is not registered (the deck should have refused it)");
 }
 
 }  // namespace sph::physics

@@ -131,10 +131,9 @@ physics::Boundaries<Dim> boundaries_from_deck(const Deck& deck) {
       continue;
     }
     const physics::WallParameters<Dim> wall{vec(b.point), vec(b.normal), vec(b.centre), b.radius};
-    const bool known = physics::dispatch_choice<typename physics::Boundaries<Dim>::Wall>(b.type, [&](auto* tag) {
+    physics::dispatch_registered<typename physics::Boundaries<Dim>::Wall>(b.type, [&](auto* tag) {
       boundaries.walls.push_back(std::remove_pointer_t<decltype(tag)>::make(wall));
     });
-    if (!known) throw std::logic_error("boundary type '" + b.type + "' is not registered (the deck should have refused it)");
   }
   boundaries.gravity = vec(deck.gravity);
   return boundaries;

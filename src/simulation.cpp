@@ -39,26 +39,13 @@ output::JsonObject totals_json(const physics::Totals<Dim>& t) {
 
 }  // namespace
 
-namespace {
-
-/// The alternative of a registered variant (or type list) that `name` names,
-/// made by `make(tag)`; the deck has checked the name against the registry.
-template <class Variant, class Make>
-Variant choose(const std::string& name, Make&& make) {
-  std::optional<Variant> out;
-  if (!physics::dispatch_choice<Variant>(name, [&](auto* tag) { out.emplace(make(tag)); }))
-    throw std::logic_error("'" + name + "' is not registered (the deck should have refused it)");
-  return *out;
-}
-
-}  // namespace
 
 template <int Dim>
 Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck)) {
   settings_.courant = deck.courant;
   settings_.viscosity = deck.viscosity;
   settings_.pressure_terms = deck.pressure_terms;
-  physics::dispatch_choice<physics::DensityModes>(
+  physics::dispatch_registered<physics::DensityModes>(
       deck.density, [&](auto* mode) { settings_.density = std::remove_pointer_t<decltype(mode)>::mode; });
   plan_.end_time = deck.end_time;
   plan_.max_steps = deck.max_steps;
@@ -79,8 +66,8 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
   rates_ = physics::make_rate_evaluator<Dim>({deck.kernel, deck.formulation, deck.kernel_symmetrisation});
   support_ = rates_->support();
   const physics::SmoothingLengthParameters rule_parameters{deck.target_neighbours, deck.max_smoothing_length_factor};
-  smoothing_rule_ = choose<physics::SmoothingLengthRule>(deck.smoothing_length_rule, [&](auto* rule) {
-    return std::remove_pointer_t<decltype(rule)>::make(rule_parameters);
+  physics::dispatch_registered<physics::SmoothingLengthRule>(deck.smoothing_length_rule, [&](auto* rule) {
+    smoothing_rule_ = std::remove_pointer_t<decltype(rule)>::make(rule_parameters);
   });
   boundaries_ = boundaries_from_deck<Dim>(deck);
   neighbours_.set_skin(deck.neighbour_skin * interaction_radius());

@@ -50,4 +50,31 @@ struct AllCases<physics::TypeList<K...>> {
 /// Kernels x their dimensions x Symmetrisations.
 using PairCases = AllCases<physics::Kernels>::type;
 
+/// W_ij and dW_ij/dr of each symmetrisation from its definition
+/// (physics/pair_terms.hpp), written apart from the production code.
+template <class Symmetrisation>
+struct PairKernel;
+template <>
+struct PairKernel<physics::MeanSmoothingLength> {  // W(r, (h_i + h_j)/2)
+  template <class K>
+  static double W(double r, double hi, double hj) {
+    return K::W(r, 0.5 * (hi + hj));
+  }
+  template <class K>
+  static double dW_dr(double r, double hi, double hj) {
+    return K::dW_dr(r, 0.5 * (hi + hj));
+  }
+};
+template <>
+struct PairKernel<physics::MeanKernel> {  // (W(r, h_i) + W(r, h_j))/2
+  template <class K>
+  static double W(double r, double hi, double hj) {
+    return 0.5 * (K::W(r, hi) + K::W(r, hj));
+  }
+  template <class K>
+  static double dW_dr(double r, double hi, double hj) {
+    return 0.5 * (K::dW_dr(r, hi) + K::dW_dr(r, hj));
+  }
+};
+
 }  // namespace sph::test

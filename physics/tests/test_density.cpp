@@ -22,6 +22,7 @@ using namespace sph;
 /// What the tests run over: every kernel x symmetrisation (extend the lists in
 /// physics/tests/pair_cases.hpp).
 using Cases = test::PairCases;
+using test::PairKernel;
 
 namespace {
 
@@ -46,23 +47,6 @@ physics::Particles<Dim> lattice(unsigned seed, int side, double jitter, bool var
   return p;
 }
 
-/// W_ij of each symmetrisation, from its definition (physics/pair_terms.hpp).
-template <class Symmetrisation>
-struct PairKernel;
-template <>
-struct PairKernel<physics::MeanSmoothingLength> {  // W(r, (h_i + h_j)/2)
-  template <class K>
-  static double W(double r, double hi, double hj) {
-    return K::W(r, 0.5 * (hi + hj));
-  }
-};
-template <>
-struct PairKernel<physics::MeanKernel> {  // (W(r, h_i) + W(r, h_j))/2
-  template <class K>
-  static double W(double r, double hi, double hj) {
-    return 0.5 * (K::W(r, hi) + K::W(r, hj));
-  }
-};
 
 /// rho_i = m_i W(0, h_i) + sum_{j != i} m_j W_ij over all particles.
 template <class Case, int Dim = Case::dim>

@@ -25,6 +25,7 @@ using namespace sph;
 /// What the tests run over: every kernel x symmetrisation (extend the lists in
 /// physics/tests/pair_cases.hpp).
 using Cases = test::PairCases;
+using test::PairKernel;
 
 namespace {
 
@@ -89,23 +90,6 @@ struct InterfaceTerms {  // Hu & Adams: m_i dv_i/dt = -sum (V_i^2 + V_j^2) P_ij 
   }
 };
 
-/// dW_ij/dr of each symmetrisation, from its definition (physics/pair_terms.hpp).
-template <class Symmetrisation>
-struct PairKernel;
-template <>
-struct PairKernel<physics::MeanSmoothingLength> {  // W(r, (h_i + h_j)/2)
-  template <class K>
-  static double dW_dr(double r, double hi, double hj) {
-    return K::dW_dr(r, 0.5 * (hi + hj));
-  }
-};
-template <>
-struct PairKernel<physics::MeanKernel> {  // (W(r, h_i) + W(r, h_j))/2
-  template <class K>
-  static double dW_dr(double r, double hi, double hj) {
-    return 0.5 * (K::dW_dr(r, hi) + K::dW_dr(r, hj));
-  }
-};
 
 /// The rates of every particle from all its partners, one side at a time,
 /// with the viscosity of the paper's eqs. (6)-(8) written out by hand
