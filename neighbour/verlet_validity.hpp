@@ -94,8 +94,8 @@ class VerletValidity {
   std::vector<Index> cell_group_;
   static constexpr std::uint64_t dense_cells_max = std::uint64_t{1} << 22;
   static constexpr std::size_t no_group = static_cast<std::size_t>(-1);
-  double group_cell_ = 0.0;                        ///< cell edge
-  std::uint64_t group_cells_[Dim] = {};             ///< cells per axis
+  double group_cell_ = 0.0;              ///< cell edge
+  std::uint64_t group_cells_[Dim] = {};  ///< cells per axis
   mutable std::vector<double> bounds_;
   static constexpr int stride = 4 * Dim;
 };
@@ -115,8 +115,8 @@ bool VerletValidity<Dim>::still_valid(const double* x, std::size_t n, double cut
     double* mine = &bounds_[static_cast<std::size_t>(t + 1) * groups_ * stride];
     for (std::size_t g = 0; g < groups_; ++g)
       for (int a = 0; a < Dim; ++a) {
-        mine[g * stride + a] = mine[g * stride + 2 * Dim + a] = inf;            // minima
-        mine[g * stride + Dim + a] = mine[g * stride + 3 * Dim + a] = -inf;     // maxima
+        mine[g * stride + a] = mine[g * stride + 2 * Dim + a] = inf;         // minima
+        mine[g * stride + Dim + a] = mine[g * stride + 3 * Dim + a] = -inf;  // maxima
       }
     double t1 = 0.0, t2 = 0.0;
 #pragma omp for schedule(static) nowait
@@ -132,14 +132,18 @@ bool VerletValidity<Dim>::still_valid(const double* x, std::size_t n, double cut
         b[3 * Dim + a] = std::max(b[3 * Dim + a], xa);
       }
       const double d = std::sqrt(r2);
-      if (d > t1) { t2 = t1; t1 = d; }
-      else if (d > t2) t2 = d;
+      if (d > t1) {
+        t2 = t1;
+        t1 = d;
+      } else if (d > t2) t2 = d;
     }
 #pragma omp critical(sph_verlet_max)
     {
       for (double t : {t1, t2}) {
-        if (t > d1) { d2 = d1; d1 = t; }
-        else if (t > d2) d2 = t;
+        if (t > d1) {
+          d2 = d1;
+          d1 = t;
+        } else if (t > d2) d2 = t;
       }
     }
   }
@@ -233,15 +237,15 @@ void VerletValidity<Dim>::assign_groups(std::size_t n, double radius) {
   const double edge = group_edge * radius;
   group_cell_ = edge;
   std::uint64_t* cells = group_cells_;
-  for (int a = 0; a < Dim; ++a)
-    cells[a] = edge > 0.0 ? static_cast<std::uint64_t>((hi[a] - lo[a]) / edge) + 1 : 1;
+  for (int a = 0; a < Dim; ++a) cells[a] = edge > 0.0 ? static_cast<std::uint64_t>((hi[a] - lo[a]) / edge) + 1 : 1;
   keys_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint64_t key = 0;
     for (int a = Dim - 1; a >= 0; --a) {
-      const std::uint64_t c =
-          edge > 0.0 ? std::min(cells[a] - 1, static_cast<std::uint64_t>((x_built_[Dim * i + a] - lo[a]) / edge)) : 0;
+      const std::uint64_t c = edge > 0.0 ? std::min(cells[a] - 1,
+                                                    static_cast<std::uint64_t>((x_built_[Dim * i + a] - lo[a]) / edge))
+                                         : 0;
       key = key * cells[a] + c;
     }
     keys_[i] = key;

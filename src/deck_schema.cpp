@@ -15,7 +15,6 @@ namespace sph::driver {
 
 namespace {
 
-
 using T = KeyType;
 using Q = Quantity;
 
@@ -80,14 +79,23 @@ std::vector<KeySpec> declare_keys() {
           .required()
           .range(above(0))
           .doc("simulated time at which the run ends"),
-      key("numerics", "max_steps", T::integer).by_default("1000000000").range(at_least(1)).doc("stop after this many cycles"),
+      key("numerics", "max_steps", T::integer)
+          .by_default("1000000000")
+          .range(at_least(1))
+          .doc("stop after this many cycles"),
       key("numerics", "neighbour_skin", T::number)
           .by_default("0.2")
           .range(within(0, 2, false, false))
           .doc("Verlet-list skin, as a fraction of the interaction radius 2 h_max"),
 
-      key("viscosity", "alpha", T::number).by_default("1.0").range(at_least(0)).doc("alpha of the Monaghan viscosity, eq. (6)"),
-      key("viscosity", "beta", T::number).by_default("0.5").range(at_least(0)).doc("beta of the Monaghan viscosity, eq. (6)"),
+      key("viscosity", "alpha", T::number)
+          .by_default("1.0")
+          .range(at_least(0))
+          .doc("alpha of the Monaghan viscosity, eq. (6)"),
+      key("viscosity", "beta", T::number)
+          .by_default("0.5")
+          .range(at_least(0))
+          .doc("beta of the Monaghan viscosity, eq. (6)"),
       key("viscosity", "epsilon", T::number)
           .by_default("0.01")
           .range(above(0, "(it keeps mu_ij finite for close pairs)"))
@@ -109,14 +117,18 @@ std::vector<KeySpec> declare_keys() {
 
       key("output", "enabled", T::boolean).by_default("true").doc("write .vtu snapshots and the .pvd series"),
       key("output", "directory", T::string)
-          .derived("out/<deck file name>",
-                   [](const Entry&, const Deck& d) -> Derived {
-                     return {DeckValue((std::filesystem::path("out") / d.file.stem()).string()), ""};
-                   },
-                   true)
+          .derived(
+              "out/<deck file name>",
+              [](const Entry&, const Deck& d) -> Derived {
+                return {DeckValue((std::filesystem::path("out") / d.file.stem()).string()), ""};
+              },
+              true)
           .doc("output folder"),
       key("output", "interval", T::number, Q::time)
-          .derived("end_time / 20", [](const Entry&, const Deck& d) -> Derived { return {DeckValue(d.end_time / 20.0), ""}; })
+          .derived("end_time / 20",
+                   [](const Entry&, const Deck& d) -> Derived {
+                     return {DeckValue(d.end_time / 20.0), ""};
+                   })
           .range(above(0))
           .doc("simulated time between snapshots"),
       key("output", "times", T::list, Q::time)
@@ -157,13 +169,20 @@ std::vector<KeySpec> declare_keys() {
           .required()
           .when("type", "wall")
           .doc("normal pointing into the fluid (normalised on input)"),
-      key("boundary", "centre", T::vector, Q::length).required().when("type", "circle_wall").doc("centre of the circle"),
+      key("boundary", "centre", T::vector, Q::length)
+          .required()
+          .when("type", "circle_wall")
+          .doc("centre of the circle"),
       key("boundary", "radius", T::number, Q::length)
           .required()
           .range(above(0))
           .when("type", "circle_wall")
           .doc("radius of the circle"),
-      key("boundary", "axis", T::integer).required().range(an_axis()).when("type", "periodic").doc("axis (0 = x, 1 = y, 2 = z)"),
+      key("boundary", "axis", T::integer)
+          .required()
+          .range(an_axis())
+          .when("type", "periodic")
+          .doc("axis (0 = x, 1 = y, 2 = z)"),
       key("boundary", "lower", T::number, Q::length).required().when("type", "periodic").doc("lower end of the period"),
       key("boundary", "upper", T::number, Q::length).required().when("type", "periodic").doc("upper end of the period"),
 
@@ -233,8 +252,15 @@ std::vector<KeySpec> declare_keys() {
         return k;
       }(),
       choice("block", "shape", block_shapes()).doc("how the block's particles are laid (src/setup.hpp)"),
-      key("block", "lower", T::vector, Q::length).required().when("shape", "lattice").doc("lower corner of the lattice"),
-      key("block", "count", T::integers).required().range(at_least(1)).when("shape", "lattice").doc("particles along each axis"),
+      key("block", "lower", T::vector, Q::length)
+          .required()
+          .when("shape", "lattice")
+          .doc("lower corner of the lattice"),
+      key("block", "count", T::integers)
+          .required()
+          .range(at_least(1))
+          .when("shape", "lattice")
+          .doc("particles along each axis"),
       key("block", "spacing", T::number, Q::length)
           .optional("give size instead")
           .range(above(0))
@@ -273,7 +299,9 @@ std::vector<KeySpec> declare_keys() {
       key("block", "smoothing_length", T::number, Q::length)
           .derived("2 * mean spacing (spacing; with size the geometric mean of size/count; rings: "
                    "sqrt(ring_spacing arc_spacing))",
-                   [](const Entry& e, const Deck&) -> Derived { return {DeckValue(2.0 * block_mean_spacing(e)), ""}; })
+                   [](const Entry& e, const Deck&) -> Derived {
+                     return {DeckValue(2.0 * block_mean_spacing(e)), ""};
+                   })
           .range(above(0))
           .doc("initial smoothing length h"),
       key("block", "density", T::number, Q::density)
@@ -340,8 +368,8 @@ std::vector<TableRule> declare_rules() {
          const double ceiling = particle_ceiling();
          if (particles <= ceiling) return std::nullopt;
          return show_number(particles) + " particles, about " + show_number(particles * kBytesPerParticle / 1e9) +
-                " GB at ~" + show_number(kBytesPerParticle) + " bytes a particle, against " +
-                show_number(ceiling) + " that fit in this machine's memory";
+                " GB at ~" + show_number(kBytesPerParticle) + " bytes a particle, against " + show_number(ceiling) +
+                " that fit in this machine's memory";
        }},
       {"boundary", "type", "periodic", "upper", "> lower",
        [](const Entry& e, const Deck&) -> Got {
@@ -373,7 +401,8 @@ std::vector<TableRule> declare_rules() {
        [](const Entry& e, const Deck& d) -> Got {
          if (!e.flag("hydrostatic")) return std::nullopt;
          for (const MaterialSpec& m : d.materials)
-           if (m.name == e.text("material") && std::holds_alternative<physics::IsothermalGas>(m.eos)) return std::nullopt;
+           if (m.name == e.text("material") && std::holds_alternative<physics::IsothermalGas>(m.eos))
+             return std::nullopt;
          return "material '" + e.text("material") + "'";
        }},
       {"block", "shape", "rings", "outer_radius", ">= inner_radius + ring_spacing",
@@ -409,7 +438,8 @@ std::string Range::text() const {
     case Kind::at_least: return ">= " + show_number(lo);
     case Kind::below: return "< " + show_number(hi);
     case Kind::within:
-      return std::string("in ") + (lo_open ? "(" : "[") + show_number(lo) + ", " + show_number(hi) + (hi_open ? ")" : "]");
+      return std::string("in ") + (lo_open ? "(" : "[") + show_number(lo) + ", " + show_number(hi) +
+             (hi_open ? ")" : "]");
     case Kind::zero_or_at_least: return "0 or >= " + show_number(lo);
     case Kind::axis: return "0 .. dimension - 1";
   }
@@ -419,7 +449,9 @@ std::string Range::text() const {
 Range above(double lo, const char* note) { return {Range::Kind::above, lo, 0.0, false, false, note}; }
 Range at_least(double lo, const char* note) { return {Range::Kind::at_least, lo, 0.0, false, false, note}; }
 Range below(double hi, const char* note) { return {Range::Kind::below, 0.0, hi, false, false, note}; }
-Range within(double lo, double hi, bool lo_open, bool hi_open) { return {Range::Kind::within, lo, hi, lo_open, hi_open}; }
+Range within(double lo, double hi, bool lo_open, bool hi_open) {
+  return {Range::Kind::within, lo, hi, lo_open, hi_open};
+}
 Range zero_or_at_least(double lo) { return {Range::Kind::zero_or_at_least, lo}; }
 Range an_axis() { return {Range::Kind::axis}; }
 
@@ -476,9 +508,8 @@ std::string KeySpec::default_text() const {
   switch (fallback.kind) {
     case Default::Kind::required: return "required";
     case Default::Kind::value:
-      return "= " + fallback.text + (type == KeyType::vector && fallback.text.find('[') == std::string::npos
-                                         ? " (every component)"
-                                         : "");
+      return "= " + fallback.text +
+             (type == KeyType::vector && fallback.text.find('[') == std::string::npos ? " (every component)" : "");
     case Default::Kind::first_choice: return "= \"" + std::string(family->entries.front().name) + "\"";
     case Default::Kind::derived: return "= derived: " + fallback.text;
     case Default::Kind::none: return "optional (absent: " + fallback.text + ")";
@@ -529,7 +560,9 @@ double Entry::number(std::string_view key) const { return get_as<double>(*this, 
 long Entry::integer(std::string_view key) const { return get_as<long>(*this, key); }
 bool Entry::flag(std::string_view key) const { return get_as<bool>(*this, key); }
 const std::string& Entry::text(std::string_view key) const { return get_as<std::string>(*this, key); }
-const std::vector<double>& Entry::numbers(std::string_view key) const { return get_as<std::vector<double>>(*this, key); }
+const std::vector<double>& Entry::numbers(std::string_view key) const {
+  return get_as<std::vector<double>>(*this, key);
+}
 const std::vector<long>& Entry::integers(std::string_view key) const { return get_as<std::vector<long>>(*this, key); }
 
 void Entry::assign(std::string_view key, double& out) const { assign_as<double>(*this, key, out); }
@@ -540,8 +573,12 @@ void Entry::assign(std::string_view key, std::string& out) const { assign_as<std
 void Entry::assign(std::string_view key, std::filesystem::path& out) const {
   if (has(key)) out = std::filesystem::path(text(key));
 }
-void Entry::assign(std::string_view key, std::vector<double>& out) const { assign_as<std::vector<double>>(*this, key, out); }
-void Entry::assign(std::string_view key, std::vector<long>& out) const { assign_as<std::vector<long>>(*this, key, out); }
+void Entry::assign(std::string_view key, std::vector<double>& out) const {
+  assign_as<std::vector<double>>(*this, key, out);
+}
+void Entry::assign(std::string_view key, std::vector<long>& out) const {
+  assign_as<std::vector<long>>(*this, key, out);
+}
 
 double block_mean_spacing(const Entry& b) {
   if (b.has("ring_spacing")) return std::sqrt(b.number("ring_spacing") * b.number("arc_spacing"));

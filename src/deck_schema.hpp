@@ -29,8 +29,8 @@
 namespace sph::driver {
 
 enum class KeyType {
-  number,    ///< a double (SI, or a string with a unit)
-  integer,   ///< a whole number
+  number,   ///< a double (SI, or a string with a unit)
+  integer,  ///< a whole number
   boolean,
   string,    ///< free text
   choice,    ///< one of the names of a ChoiceFamily (or of a list the deck itself makes)
@@ -100,7 +100,7 @@ struct KeySpec {
   /// (block.material: the [[material]] names); `names_text` says what they are.
   std::function<std::vector<std::string>(const Deck&)> names;
   const char* names_text = "";
-  const char* variant_key = nullptr;  ///< applies only where this key of the table ...
+  const char* variant_key = nullptr;    ///< applies only where this key of the table ...
   const char* variant_value = nullptr;  ///< ... has this value
   const char* description = "";
 
@@ -131,16 +131,16 @@ struct TableRule {
   const char* section = "";
   const char* variant_key = nullptr;
   const char* variant_value = nullptr;
-  const char* key = "";  ///< the key the error names
+  const char* key = "";   ///< the key the error names
   const char* text = "";  ///< "must be <text> (got ...)"
   std::function<std::optional<std::string>(const Entry&, const Deck&)> check;
 };
 
 struct SectionSpec {
   const char* name;
-  bool array;          ///< [[name]], an array of tables
-  bool at_least_one;   ///< the deck must have one entry (arrays)
-  const char* what;    ///< "a [[material]]", for "the deck defines no ..."
+  bool array;         ///< [[name]], an array of tables
+  bool at_least_one;  ///< the deck must have one entry (arrays)
+  const char* what;   ///< "a [[material]]", for "the deck defines no ..."
 };
 
 /// The sections, in the order they are read, rendered and listed.

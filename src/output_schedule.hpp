@@ -65,7 +65,7 @@ class OutputSchedule {
   double end_, interval_;
   std::vector<double> extra_;
   static constexpr double kLargestCount = 9007199254740992.0;  ///< 2^53
-  double next_output_ = 1.0;  ///< the next multiple of the interval (a whole number)
+  double next_output_ = 1.0;                                   ///< the next multiple of the interval (a whole number)
   std::size_t next_extra_ = 0;
 };
 

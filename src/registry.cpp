@@ -97,9 +97,10 @@ const ChoiceFamily& perturbations() {
 }
 
 const std::vector<const ChoiceFamily*>& families() {
-  static const std::vector<const ChoiceFamily*> all{&kernels(),          &pressure_forms(), &symmetrisations(),
-                                                    &smoothing_length_rules(), &density_modes(), &equations_of_state(),
-                                                    &boundary_types(),   &block_shapes(),   &perturbations()};
+  static const std::vector<const ChoiceFamily*> all{
+      &kernels(),       &pressure_forms(),     &symmetrisations(), &smoothing_length_rules(),
+      &density_modes(), &equations_of_state(), &boundary_types(),  &block_shapes(),
+      &perturbations()};
   return all;
 }
 

@@ -18,7 +18,7 @@
 namespace sph::driver {
 
 struct ChoiceFamily {
-  std::string_view key;  ///< the deck key that names a choice of this family ("numerics.kernel")
+  std::string_view key;                  ///< the deck key that names a choice of this family ("numerics.kernel")
   std::vector<physics::Choice> entries;  ///< in registration order; the first is the default
 
   /// The entry of that name, or nullptr.

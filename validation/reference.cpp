@@ -46,7 +46,8 @@ class Reader {
     if (const auto* f = n.as_floating_point()) v = f->get();
     else if (const auto* i = n.as_integer()) v = static_cast<double>(i->get());
     else fail(&n, path, "must be a number");
-    if (std::isnan(v) ? !allow_nan : !std::isfinite(v)) fail(&n, path, allow_nan ? "must not be infinite" : "must be a finite number");
+    if (std::isnan(v) ? !allow_nan : !std::isfinite(v))
+      fail(&n, path, allow_nan ? "must not be infinite" : "must be a finite number");
     return v;
   }
 
@@ -88,8 +89,7 @@ class Reader {
 
   /// A table is a quantity when one of its members is an entry (a table
   /// with `source`), else a group of quantities.
-  void walk(const toml::table& t, const std::string& path,
-            std::vector<std::pair<long, std::string>>& order,
+  void walk(const toml::table& t, const std::string& path, std::vector<std::pair<long, std::string>>& order,
             std::map<std::string, std::map<std::string, ReferenceEntry>>& out) const {
     bool quantity = false;
     for (const auto& [k, node] : t)
@@ -181,15 +181,14 @@ const ReferenceEntry& Reference::entry(const std::string& quantity, const std::s
   const auto q = quantities_.find(quantity);
   if (q == quantities_.end()) throw ReferenceError(file_.string() + ": no quantity [" + quantity + "]");
   const auto e = q->second.find(entry);
-  if (e == q->second.end())
-    throw ReferenceError(file_.string() + ": [" + quantity + "] has no entry `" + entry + "`");
+  if (e == q->second.end()) throw ReferenceError(file_.string() + ": [" + quantity + "] has no entry `" + entry + "`");
   return e->second;
 }
 
 std::vector<std::string> Reference::quantities() const { return order_; }
 
-const ReferenceEntry& Reference::typed(const std::string& quantity, const std::string& name,
-                                       const std::string& unit, ReferenceEntry::Kind kind) const {
+const ReferenceEntry& Reference::typed(const std::string& quantity, const std::string& name, const std::string& unit,
+                                       ReferenceEntry::Kind kind) const {
   const ReferenceEntry& e = entry(quantity, name);
   const std::string where = file_.string() + ":" + std::to_string(e.line) + ": [" + quantity + "] " + name;
   if (e.kind != kind)

@@ -52,7 +52,7 @@ struct ReferenceEntry {
   Kind kind = Kind::value;
   std::vector<double> numbers;  ///< value: 1, range: 2 (lo, hi), series: the values
   std::string unit, source, note;
-  long line = 0;                ///< in the file
+  long line = 0;  ///< in the file
 };
 
 class Reference {
@@ -75,8 +75,7 @@ class Reference {
   /// The number of a `value` entry, whose unit must be `unit`.
   double value(const std::string& quantity, const std::string& entry, const std::string& unit) const;
   /// The bounds of a `range` entry.
-  std::pair<double, double> range(const std::string& quantity, const std::string& entry,
-                                  const std::string& unit) const;
+  std::pair<double, double> range(const std::string& quantity, const std::string& entry, const std::string& unit) const;
   /// The numbers of a `values` entry.
   const std::vector<double>& series(const std::string& quantity, const std::string& entry,
                                     const std::string& unit) const;
@@ -88,8 +87,8 @@ class Reference {
   std::filesystem::path file_;
   std::string case_name_, title_;
   std::vector<std::string> decks_;
-  std::vector<std::string> order_;                                              ///< quantities in file order
-  std::map<std::string, std::map<std::string, ReferenceEntry>> quantities_;    ///< quantity -> entry -> number
+  std::vector<std::string> order_;                                           ///< quantities in file order
+  std::map<std::string, std::map<std::string, ReferenceEntry>> quantities_;  ///< quantity -> entry -> number
 };
 
 }  // namespace sph::validation

@@ -23,8 +23,7 @@ struct PairCase {
   using Symmetrisation = S;
   static constexpr int dim = Dim;
   static std::string name() {
-    return std::string(KernelEntry::choice.name) + " " + std::to_string(Dim) + "D with " +
-           std::string(S::choice.name);
+    return std::string(KernelEntry::choice.name) + " " + std::to_string(Dim) + "D with " + std::string(S::choice.name);
   }
 };
 
@@ -34,8 +33,8 @@ template <class KernelEntry, int Dim, class Symmetrisations>
 struct CasesIn;
 template <class KernelEntry, int Dim, class... S>
 struct CasesIn<KernelEntry, Dim, physics::TypeList<S...>> {
-  using type = std::conditional_t<KernelEntry::choice.supports(Dim), std::tuple<PairCase<KernelEntry, Dim, S>...>,
-                                  std::tuple<>>;
+  using type =
+      std::conditional_t<KernelEntry::choice.supports(Dim), std::tuple<PairCase<KernelEntry, Dim, S>...>, std::tuple<>>;
 };
 
 template <class Kernels>

@@ -95,10 +95,8 @@ void check_images_follow_sources(P2& p) {
     for (std::size_t g = p.real(); g < p.size(); ++g) {
       INFO("field " << name << ", image " << g);
       const std::size_t s = row_of.at(-1 - p.id[g]);
-      if (physics::copied_to_images(info.role))
-        REQUIRE(std::memcmp(&field[g], &field[s], sizeof(T)) == 0);
-      else
-        REQUIRE(field[g] == physics::zero_value<T>());
+      if (physics::copied_to_images(info.role)) REQUIRE(std::memcmp(&field[g], &field[s], sizeof(T)) == 0);
+      else REQUIRE(field[g] == physics::zero_value<T>());
     }
   });
   CHECK(fields_checked == 17);  // 21 fields (19 declared, 2 added) less 4 overrides

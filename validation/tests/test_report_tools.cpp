@@ -114,10 +114,11 @@ experiment = { values = [nan, 2.5, 7.25], unit = "km/s", source = "Table 9" }
 TEST_CASE("numbers read from a reference file are the doubles the same text gives in C++", "[validation][reference]") {
   // the reports advance runs to times read from the files: they must be the
   // doubles the literals they replaced were, bit for bit
-  for (const char* text : {"0.303e-3", "2.718e-3", "0.7e-3", "1.1e-3", "3.141592653589793", "12.345", "98.765",
-                           "0.1", "1e-14", "6.02214076e23"}) {
+  for (const char* text : {"0.303e-3", "2.718e-3", "0.7e-3", "1.1e-3", "3.141592653589793", "12.345", "98.765", "0.1",
+                           "1e-14", "6.02214076e23"}) {
     INFO(text);
-    const auto r = Reference::parse(kMinimal + "[q]\na = { value = " + text + ", unit = \"1\", source = \"s\" }\n", "t");
+    const auto r = Reference::parse(kMinimal + "[q]\na = { value = " + text + ", unit = \"1\", source = \"s\" }\n",
+                                    "t");
     CHECK(r.value("q", "a", "1") == std::strtod(text, nullptr));
   }
 }
@@ -147,14 +148,16 @@ TEST_CASE("a malformed reference file is refused with the file, line and key", "
   CHECK_THAT(refused("loose = 1\n"), Contains("loose"));
   CHECK_THAT(refused("[q = \n"), Contains("bad.toml:5"));  // TOML syntax
   CHECK_THAT(refused(""), Contains("accepted"));
-  CHECK_THAT([] {
-    try {
-      Reference::parse("[case]\nname = \"x\"\ntitle = \"X\"\n", "old.toml");
-    } catch (const ReferenceError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  }(), Contains("schema = 1"));
+  CHECK_THAT(
+      [] {
+        try {
+          Reference::parse("[case]\nname = \"x\"\ntitle = \"X\"\n", "old.toml");
+        } catch (const ReferenceError& e) {
+          return std::string(e.what());
+        }
+        return std::string("accepted");
+      }(),
+      Contains("schema = 1"));
   CHECK_THROWS_AS(Reference::load("/nonexistent/reference.toml"), ReferenceError);
 }
 
@@ -184,8 +187,8 @@ TEST_CASE("a program gets its arguments as written, without a shell", "[validati
   const fs::path echo = scratch.dir / "argv.py", out = scratch.dir / "argv.txt";
   std::ofstream(echo) << "import sys\nopen(sys.argv[1], 'w').write('\\n'.join(sys.argv[2:]))\n";
   const fs::path pwned = scratch.dir / "pwned";
-  const std::vector<std::string> hostile{"Zn \"rod\" on 'plate', $HOME $(touch " + pwned.string() + ") `id` \\ * ; | & > <",
-                                         "", "  spaces  ", "--title"};
+  const std::vector<std::string> hostile{
+      "Zn \"rod\" on 'plate', $HOME $(touch " + pwned.string() + ") `id` \\ * ; | & > <", "", "  spaces  ", "--title"};
   std::vector<std::string> argv{plot_python(), echo.string(), out.string()};
   argv.insert(argv.end(), hostile.begin(), hostile.end());
   REQUIRE(run_program(argv) == 0);
