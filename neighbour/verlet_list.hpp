@@ -58,7 +58,22 @@ class VerletList {
   bool valid_for(const double* x, std::size_t n, double cutoff) const { return validity_.valid_for(x, n, cutoff); }
 
   /// Unconditional rebuild (e.g. after particles were reordered).
-  void rebuild(const double* x, std::size_t n, double cutoff);
+  void rebuild(const double* x, std::size_t n, double cutoff) {
+    ++builds_;
+    build(x, n, cutoff + skin_);
+  }
+
+  /// The list a checkpoint describes: the one built at the positions
+  /// `x_built` with radius R, `builds` builds so far. A build is a function
+  /// of those two alone, on any thread count, so this is the list the run
+  /// had (the same pairs in the same order).
+  void restore(const double* x_built, std::size_t n, double radius, std::size_t builds) {
+    build(x_built, n, radius);
+    builds_ = builds;
+  }
+  /// The positions of the last build (Dim interleaved doubles per point) and their count.
+  const double* built_positions() const { return validity_.built_positions(); }
+  std::size_t built_count() const { return validity_.built_count(); }
 
   /// Edge of the grouping cells of the validity rule (b), in units of R.
   static constexpr double group_edge = VerletValidity<Dim>::group_edge;
@@ -84,6 +99,7 @@ class VerletList {
   std::size_t builds() const { return builds_; }
 
  private:
+  void build(const double* x, std::size_t n, double radius);
   void make_runs(std::size_t n, double edge);
 
   double skin_;
@@ -134,9 +150,7 @@ void VerletList<Dim>::make_runs(std::size_t n, double edge) {
 }
 
 template <int Dim>
-void VerletList<Dim>::rebuild(const double* x, std::size_t n, double cutoff) {
-  ++builds_;
-  const double radius = cutoff + skin_;
+void VerletList<Dim>::build(const double* x, std::size_t n, double radius) {
   const double radius_sq = radius * radius;
   validity_.record_build(x, n, radius);
   // the builder reads the validity's copy of the positions (the same values as x)

@@ -61,6 +61,8 @@ class VerletValidity {
   const double* built_positions() const { return x_built_.data(); }
   /// R of the last build (0 before the first).
   double radius() const { return radius_; }
+  /// The point count of the last build (none before the first).
+  std::size_t built_count() const { return built_n_ == static_cast<std::size_t>(-1) ? 0 : built_n_; }
 
   /// Edge of the grouping cells of rule (b), in units of the list radius R.
   /// Cu/Al impact to 6.4 us (1505 cycles): rule (a) alone 750 builds; (b)

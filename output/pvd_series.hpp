@@ -15,6 +15,10 @@ class PvdSeries {
  public:
   // Bind the series to pvd_file.  Nothing is written until the first add().
   explicit PvdSeries(std::filesystem::path pvd_file);
+  // A series that already lists `entries` (a restart: what its checkpoint
+  // recorded); written at the next add().
+  PvdSeries(std::filesystem::path pvd_file, std::vector<std::pair<double, std::string>> entries)
+      : pvd_file_(std::move(pvd_file)), entries_(std::move(entries)) {}
 
   // Append (time, relative_vtu_name) and rewrite the whole .pvd atomically,
   // so the file on disk always lists every data set added so far.  Times are

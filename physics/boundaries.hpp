@@ -232,6 +232,11 @@ struct Boundaries {
   }
 
   std::size_t images() const { return images_.size(); }
+  /// The images chosen at the last make_images (a checkpoint keeps them:
+  /// they depend on the positions at the last neighbour-list build).
+  const std::vector<Image>& image_set() const { return images_; }
+  /// Put back an image set of a checkpoint; the table already holds their rows.
+  void restore_images(std::vector<Image> images) { images_ = std::move(images); }
 
   /// Signed distance of x from wall w, positive inside the fluid.
   double distance_to_wall(const Vec& x, std::size_t w) const {

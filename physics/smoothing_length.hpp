@@ -30,6 +30,9 @@ struct SmoothingLengthParameters {
 struct ConstantSmoothingLength {
   static constexpr Choice choice{"constant", "h stays as set up (the paper's 2D runs)"};
   static ConstantSmoothingLength make(const SmoothingLengthParameters&) { return {}; }
+  /// The state a restart needs (none): archive.value(name, double&) / archive.values(name, vector&).
+  template <class Archive>
+  void persist(Archive&) {}
   template <int Dim>
   void rates(Particles<Dim>& p) const {
     std::fill(p.dh_dt.begin(), p.dh_dt.end(), 0.0);
@@ -47,6 +50,8 @@ struct ConstantSmoothingLength {
 struct BenzSmoothingLength {
   static constexpr Choice choice{"benz", "dh/dt = (h/d) div v (Benz 1990), integrated with rho"};
   static BenzSmoothingLength make(const SmoothingLengthParameters&) { return {}; }
+  template <class Archive>
+  void persist(Archive&) {}  // h is a field of the table
   template <int Dim>
   void rates(Particles<Dim>& p) const {
     const std::size_t n = p.real();
@@ -73,6 +78,11 @@ struct SteinmetzMullerSmoothingLength {
   double target_neighbours = 0.0;  ///< N_s; 0 = the median count of the initial state
   std::vector<int> count;          ///< scratch: N_i
   static SteinmetzMullerSmoothingLength make(const SmoothingLengthParameters& q) { return {q.target_neighbours, {}}; }
+  /// N_s, measured on the initial state when the deck gives none.
+  template <class Archive>
+  void persist(Archive& a) {
+    a.value("target_neighbours", target_neighbours);
+  }
 
   template <int Dim>
   void rates(Particles<Dim>& p) const {
@@ -128,6 +138,12 @@ struct DensitySmoothingLength {
   double max_factor = 0.0;      ///< k; 0 = no limit
   std::vector<double> h0, h_rho;  ///< h_i(0) and h_i(0) rho_i(0)^(1/d), by particle id
   static DensitySmoothingLength make(const SmoothingLengthParameters& q) { return {q.max_factor, {}, {}}; }
+  /// The constants taken from the initial state.
+  template <class Archive>
+  void persist(Archive& a) {
+    a.values("h0", h0);
+    a.values("h_rho", h_rho);
+  }
 
   template <int Dim>
   void rates(Particles<Dim>& p) const {

@@ -1,5 +1,6 @@
 # src/: the driver (deck, units, set-up, run loop, CLI). Ties the layers together.
-add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp simulation.cpp run.cpp)
+add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp simulation.cpp run.cpp
+            checkpoints.cpp interrupt.cpp)
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
 
@@ -19,12 +20,18 @@ if(BUILD_TESTING)
   sph_exit_code_test(threads_not_a_number 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --threads two)
   sph_exit_code_test(missing_deck_file 2 run ${PROJECT_SOURCE_DIR}/cases/no_such_deck.toml)
   sph_exit_code_test(bad_deck_value 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.courant=-1)
+  # Signals, checkpoints and restart through the command line (Debian's python3: the standard library only).
+  add_test(NAME sph_interrupt_and_restart
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_interrupt.py $<TARGET_FILE:sph>
+                   ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/interrupt_runs)
+  set_tests_properties(sph_interrupt_and_restart PROPERTIES TIMEOUT 600)
   sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
                      --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
 endif()
 
 if(BUILD_TESTING)
-  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp)
+  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
+                 tests/test_checkpoint.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_driver WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

@@ -640,17 +640,29 @@ std::string ResolvedKey::path() const {
 }
 
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  Source src{file.string(), {}, {}, false};
+  const std::string name = file.string();
   std::error_code status;
   if (std::filesystem::exists(file, status) && !std::filesystem::is_regular_file(file, status))
-    throw DeckError(src.file + ": not a regular file (a folder or a device cannot be a deck): give the deck's .toml file");
-  std::ifstream in(file);
-  if (!in) throw DeckError(src.file + ": cannot read the deck (no such file, or not readable)");
-  for (std::string line; std::getline(in, line);) src.lines.push_back(line);
+    throw DeckError(name + ": not a regular file (a folder or a device cannot be a deck): give the deck's .toml file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DeckError(name + ": cannot read the deck (no such file, or not readable)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw DeckError(name + ": cannot read the deck (read error)");
+  return load_deck_text(file, text.str(), overrides);
+}
+
+Deck load_deck_text(const std::filesystem::path& file, const std::string& text,
+                    const std::vector<std::string>& overrides) {
+  Source src{file.string(), {}, {}, false};
+  {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) src.lines.push_back(line);
+  }
   src.record = !src.lines.empty() && src.lines.front() == kRecordHeader;
   toml::table root;
   try {
-    root = toml::parse_file(file.string());
+    root = toml::parse(text, src.file);
   } catch (const toml::parse_error& e) {
     throw DeckError(src.file + ":" + std::to_string(e.source().begin.line) + ": not valid TOML: " +
                     std::string(e.description()));

@@ -139,6 +139,10 @@ std::string describe_deck_keys();
 /// Parse, apply `overrides` ("section.key=value", "block.1.density=2.0") and
 /// validate. Throws DeckError.
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+/// The same for a deck's text, named `file` in messages and in Deck::file
+/// (a restart loads the resolved deck its checkpoint holds).
+Deck load_deck_text(const std::filesystem::path& file, const std::string& text,
+                    const std::vector<std::string>& overrides = {});
 
 /// The resolved record as a deck: every key of `deck.resolved`, numbers in SI
 /// with round-trip precision, each followed by "# [unit] origin". Loading it

@@ -1,11 +1,34 @@
 // sph: the command-line driver.
 //   sph run DECK [--threads N] [--out DIR] [--set section.key=value ...] [--max-steps N] [--no-output]
+//   sph restart DIR|FILE [--max-steps N] [--threads N] [--checkpoint-every N]
 //   sph keys     (every deck key: unit, default or derived rule, range or choices, variant, meaning)
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "src/interrupt.hpp"
 #include "src/run.hpp"
+
+namespace {
+
+/// The last line of a run, and its exit code: 0, or 128 + the signal that stopped it.
+int report(const std::string& what, const sph::driver::RunReport& r) {
+  using namespace sph::driver;
+  if (r.interrupted_by) {
+    std::cerr << "sph: interrupted by " << signal_name(r.interrupted_by) << " at step " << r.steps << ", t = " << r.time
+              << " s; checkpoint " << r.checkpoint.string() << "; continue with: sph restart "
+              << r.directory.string() << "\n";
+    return 128 + r.interrupted_by;
+  }
+  const long cycles = r.steps - r.first_step;
+  std::cout << what << ": " << r.steps << " cycles to t = " << r.time << " s";
+  if (r.first_step > 0) std::cout << " (" << cycles << " from cycle " << r.first_step << ")";
+  std::cout << ", " << r.particles << " particles, " << r.wall_seconds << " s wall ("
+            << (r.wall_seconds > 0 ? cycles / r.wall_seconds : 0) << " cycles/s)\n";
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace sph::driver;
@@ -15,7 +38,9 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 done (also --help); 1 an input/output or system error (the message says which);\n"
       "2 bad input: a deck that cannot be run (file:line: key: what is allowed) or bad arguments;\n"
-      "3 the run stopped on a non-physical state (step, particle, field; what was written stays valid).");
+      "3 the run stopped on a non-physical state (step, particle, field; the last good state is written);\n"
+      "129, 130, 143: stopped by SIGHUP, SIGINT, SIGTERM after writing a checkpoint, a snapshot and summary.json\n"
+      "(a second signal stops at once); continue with sph restart DIR.");
   app.require_subcommand(1);
 
   std::string deck_file;
@@ -34,6 +59,23 @@ int main(int argc, char** argv) {
   run->add_flag("--no-output", options.no_output, "write no snapshots (summary.json is still written)");
   run->add_flag("--quiet,-q", options.quiet, "no progress lines");
   run->add_option("--progress", options.progress_every, "cycles between progress lines (default 100)");
+  run->add_option("--checkpoint-every", options.checkpoint_every,
+                  "write DIR/<deck>_stepN.checkpoint every N cycles and at the end (the two newest are kept)")
+      ->check(CLI::PositiveNumber);
+
+  std::string restart_from;
+  auto* restart = app.add_subcommand(
+      "restart", "continue a run from its newest checkpoint in DIR (or from a checkpoint FILE), appending to its "
+                 ".pvd series; bitwise the run it would have been");
+  restart->add_option("from", restart_from, "run folder or checkpoint file")->required();
+  restart->add_option("--threads,-t", options.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  restart->add_option("--max-steps", max_steps, "stop at cycle N, counted from the start of the run")
+      ->check(CLI::PositiveNumber);
+  restart->add_option("--checkpoint-every", options.checkpoint_every, "as for run")->check(CLI::PositiveNumber);
+  restart->add_flag("--no-output", options.no_output, "write no snapshots");
+  restart->add_flag("--quiet,-q", options.quiet, "no progress lines");
+  restart->add_option("--progress", options.progress_every, "cycles between progress lines (default 100)");
 
   auto* keys = app.add_subcommand(
       "keys", "list every deck key: unit, default (or derived rule), range or allowed choices (with their "
@@ -53,14 +95,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    const Deck deck = load_deck(deck_file, overrides);
     if (max_steps > 0) options.max_steps = max_steps;
+    if (restart->parsed()) return report(restart_from, restart_run(restart_from, options));
+    const Deck deck = load_deck(deck_file, overrides);
     if (!out_dir.empty()) options.out = out_dir;
-    const RunReport r = run_deck(deck, options);
-    std::cout << deck_file << ": " << r.steps << " cycles to t = " << r.time << " s, " << r.particles
-              << " particles, " << r.wall_seconds << " s wall (" << (r.wall_seconds > 0 ? r.steps / r.wall_seconds : 0)
-              << " cycles/s)\n";
-    return 0;
+    return report(deck_file, run_deck(deck, options));
+  } catch (const sph::output::CheckpointError& e) {
+    std::cerr << "sph: cannot restart: " << e.what() << "\n";
+    return 2;
   } catch (const DeckError& e) {
     std::cerr << "sph: bad deck: " << e.what() << "\n";
     return 2;

@@ -61,6 +61,15 @@ class OutputSchedule {
     while (next_extra_ < extra_.size() && extra_[next_extra_] <= reached) ++next_extra_;
   }
 
+ /// Where the schedule stands (a checkpoint keeps it): the next multiple of
+  /// the interval, and how many of the extra times have passed.
+  double next_output() const { return next_output_; }
+  std::size_t next_extra() const { return next_extra_; }
+  void restore(double next_output, std::size_t next_extra) {
+    next_output_ = next_output;
+    next_extra_ = std::min(next_extra, extra_.size());
+  }
+
  private:
   double end_, interval_;
   std::vector<double> extra_;

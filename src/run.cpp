@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include "src/checkpoints.hpp"
+
 namespace sph::driver {
 
 namespace {
@@ -11,8 +13,18 @@ RunReport run_dim(const Deck& deck, const RunOptions& options) {
   Simulation<Dim> sim(deck);
   const RunResult<Dim> r = sim.run(options);
   if (r.failure) throw *r.failure;
-  return RunReport{r.steps, r.time, r.wall_seconds, sim.particles().real(), r.shares, r.neighbour_builds, r.pairs,
-                   r.vector_rows};
+  return RunReport{r.first_step,
+                   r.steps,
+                   r.time,
+                   r.wall_seconds,
+                   sim.particles().real(),
+                   r.shares,
+                   r.neighbour_builds,
+                   r.pairs,
+                   r.vector_rows,
+                   r.interrupted_by,
+                   options.out.value_or(deck.output_directory),
+                   r.checkpoint};
 }
 
 }  // namespace
@@ -24,6 +36,34 @@ RunReport run_deck(const Deck& deck, const RunOptions& options) {
     case 2: return run_dim<2>(deck, options);
     default: return run_dim<3>(deck, options);
   }
+}
+
+RunReport restart_run(const std::filesystem::path& from, RunOptions options) {
+  namespace fs = std::filesystem;
+  fs::path file = from;
+  std::error_code ec;
+  if (fs::is_directory(from, ec)) {
+    const std::vector<fs::path> found = checkpoints_in(from);
+    if (found.empty())
+      throw output::CheckpointError(from.string() +
+                                    ": no checkpoint here (a run writes one with --checkpoint-every N, and always "
+                                    "when a signal or a non-physical state stops it)");
+    file = found.back();
+    // a damaged newest checkpoint: say which older one there is
+    try {
+      options.resume = std::make_shared<output::CheckpointRecords>(output::read_checkpoint(file));
+    } catch (const output::CheckpointError& e) {
+      std::string older = found.size() > 1 ? "; the one before it: sph restart " + found[found.size() - 2].string()
+                                           : "; there is no older checkpoint";
+      throw output::CheckpointError(e.what() + older);
+    }
+  } else {
+    options.resume = std::make_shared<output::CheckpointRecords>(output::read_checkpoint(file));
+  }
+  const output::CheckpointRecords& c = *options.resume;
+  const Deck deck = load_deck_text(c.text("deck/file"), c.text("deck/resolved"));
+  options.out = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  return run_deck(deck, options);
 }
 
 }  // namespace sph::driver

@@ -16,6 +16,8 @@
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
+#include "src/checkpoints.hpp"
+#include "src/interrupt.hpp"
 #include "src/output_schedule.hpp"
 #include "src/setup.hpp"
 #include "src/snapshot.hpp"
@@ -35,6 +37,35 @@ output::JsonObject totals_json(const physics::Totals<Dim>& t) {
   o.set("internal_energy", t.internal_energy);
   o.set("total_energy", t.energy());
   return o;
+}
+
+/// A column of the particle table as checkpoint values: its kind and the
+/// number of 64-bit values per particle.
+template <int Dim, class T>
+constexpr std::pair<output::CheckpointRecords::Kind, std::uint32_t> column_layout() {
+  using Kind = output::CheckpointRecords::Kind;
+  // (Eigen's fixed-size vectors are their Dim doubles, but not formally trivially copyable)
+  static_assert(sizeof(T) % 8 == 0 && std::is_standard_layout_v<T>, "a column of whole 64-bit values");
+  return {std::is_same_v<T, std::int64_t> ? Kind::i64 : Kind::f64, static_cast<std::uint32_t>(sizeof(T) / 8)};
+}
+
+/// The smoothing-length rule's state to records (Archive of the rules' persist()).
+struct RuleWriter {
+  output::CheckpointRecords& c;
+  void value(const std::string& name, double& x) { c.put_f64("h_rule/" + name, x); }
+  void values(const std::string& name, std::vector<double>& x) { c.put_f64s("h_rule/" + name, x); }
+};
+struct RuleReader {
+  const output::CheckpointRecords& c;
+  void value(const std::string& name, double& x) { x = c.f64("h_rule/" + name); }
+  void values(const std::string& name, std::vector<double>& x) { x = c.f64s("h_rule/" + name); }
+};
+
+std::string show_time(double t) {
+  std::ostringstream s;
+  s.precision(6);
+  s << t;
+  return s.str();
 }
 
 }  // namespace
@@ -171,6 +202,82 @@ void Simulation<Dim>::check_state() const {
 }
 
 template <int Dim>
+void Simulation<Dim>::save_state(output::CheckpointRecords& c) const {
+  using Kind = output::CheckpointRecords::Kind;
+  c.put_i64("state/dimension", Dim);
+  c.put_f64("state/time", time_);
+  c.put_i64("state/step", step_);
+  c.put_i64("particles/size", static_cast<std::int64_t>(p_.size()));
+  c.put_i64("particles/ghosts", static_cast<std::int64_t>(p_.ghosts));
+  p_.for_each_field([&](const physics::FieldInfo& info, const auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    const auto [kind, components] = column_layout<Dim, T>();
+    c.put(std::string("field/") + info.name, kind, components, field.size(), field.data());
+  });
+  // The list is a function of the positions it was built at and its radius.
+  c.put("neighbours/built_positions", Kind::f64, Dim, neighbours_.built_count(), neighbours_.built_positions());
+  c.put_f64("neighbours/radius", neighbours_.list_radius());
+  c.put_i64("neighbours/builds", static_cast<std::int64_t>(neighbours_.builds()));
+  c.put_f64("neighbours/remote_share_ordered", remote_share_ordered_);
+  std::vector<std::int64_t> images;  // per image: source, the shift per periodic axis, the wall
+  for (const auto& im : boundaries_.image_set())
+    images.insert(images.end(), {static_cast<std::int64_t>(im.source), im.shift[0], im.shift[1], im.shift[2], im.wall});
+  c.put("boundaries/images", Kind::i64, 5, images.size() / 5, images.data());
+  c.put_i64("boundaries/wall_reflections", static_cast<std::int64_t>(wall_reflections_));
+  // persist() only reads through the writer
+  std::visit([&](auto& rule) { RuleWriter w{c}; rule.persist(w); },
+             const_cast<physics::SmoothingLengthRule&>(smoothing_rule_));
+}
+
+template <int Dim>
+void Simulation<Dim>::restore_state(const output::CheckpointRecords& c) {
+  using Kind = output::CheckpointRecords::Kind;
+  if (c.i64("state/dimension") != Dim)
+    throw output::CheckpointError(c.origin() + ": a " + std::to_string(c.i64("state/dimension")) +
+                                  "D checkpoint for a " + std::to_string(Dim) + "D deck");
+  const auto size = static_cast<std::size_t>(c.i64("particles/size"));
+  const auto ghosts = static_cast<std::size_t>(c.i64("particles/ghosts"));
+  if (ghosts > size) throw output::CheckpointError(c.origin() + ": more images than particles");
+  if (size - ghosts != p_.real())
+    throw output::CheckpointError(c.origin() + ": holds " + std::to_string(size - ghosts) +
+                                  " particles; the deck makes " + std::to_string(p_.real()));
+  p_.resize(size);
+  p_.ghosts = ghosts;
+  p_.for_each_field([&](const physics::FieldInfo& info, auto& field) {
+    using T = typename std::decay_t<decltype(field)>::value_type;
+    const auto [kind, components] = column_layout<Dim, T>();
+    c.get_into(std::string("field/") + info.name, kind, components, size, field.data());
+  });
+  time_ = c.f64("state/time");
+  step_ = c.i64("state/step");
+  const auto& built = c.get("neighbours/built_positions", Kind::f64, Dim);
+  std::vector<double> x_built(built.tuples * Dim);
+  c.get_into("neighbours/built_positions", Kind::f64, Dim, built.tuples, x_built.data());
+  neighbours_.restore(x_built.data(), built.tuples, c.f64("neighbours/radius"),
+                      static_cast<std::size_t>(c.i64("neighbours/builds")));
+  remote_share_ordered_ = c.f64("neighbours/remote_share_ordered");
+  const auto& image_record = c.get("boundaries/images", Kind::i64, 5);
+  std::vector<std::int64_t> flat(5 * image_record.tuples);
+  c.get_into("boundaries/images", Kind::i64, 5, image_record.tuples, flat.data());
+  if (image_record.tuples != ghosts)
+    throw output::CheckpointError(c.origin() + ": " + std::to_string(image_record.tuples) + " images for " +
+                                  std::to_string(ghosts) + " image rows");
+  std::vector<typename physics::Boundaries<Dim>::Image> images(ghosts);
+  for (std::size_t k = 0; k < ghosts; ++k) {
+    const std::int64_t* f = &flat[5 * k];
+    if (f[0] < 0 || static_cast<std::size_t>(f[0]) >= size - ghosts)
+      throw output::CheckpointError(c.origin() + ": an image of particle " + std::to_string(f[0]) + ", which is not there");
+    images[k].source = static_cast<std::uint32_t>(f[0]);
+    for (int a = 0; a < 3; ++a) images[k].shift[a] = static_cast<std::int8_t>(f[1 + a]);
+    images[k].wall = static_cast<std::int16_t>(f[4]);
+  }
+  boundaries_.restore_images(std::move(images));
+  wall_reflections_ = static_cast<std::size_t>(c.i64("boundaries/wall_reflections"));
+  std::visit([&](auto& rule) { RuleReader r{c}; rule.persist(r); }, smoothing_rule_);
+  check_state();
+}
+
+template <int Dim>
 RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   namespace fs = std::filesystem;
   RunResult<Dim> result;
@@ -182,9 +289,57 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   const std::string& stem = plan_.stem;
   fs::create_directories(dir);
   // The run as resolved (every key, its unit and origin): `sph run DIR/resolved.toml` repeats it.
-  output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
+  // A restart keeps the one its run began with.
+  if (!options.resume) output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
   std::optional<output::PvdSeries> series;
-  if (snapshots) series.emplace(dir / (stem + ".pvd"));
+  OutputSchedule schedule(plan_.end_time, plan_.output_interval, plan_.output_times);
+  result.start = physics::totals(p_);
+
+  // The run's own state beside the simulation's: schedule, series, start totals.
+  auto save_run = [&](output::CheckpointRecords& c) {
+    save_state(c);
+    c.put_text("deck/resolved", plan_.resolved_toml);
+    c.put_text("deck/file", plan_.deck_file);
+    c.put_f64("schedule/next_output", schedule.next_output());
+    c.put_i64("schedule/next_extra", static_cast<std::int64_t>(schedule.next_extra()));
+    std::vector<double> times;
+    std::string names;
+    if (series)
+      for (const auto& [t, name] : series->entries()) times.push_back(t), names += name + "\n";
+    c.put_f64s("series/times", times);
+    c.put_text("series/names", names);
+    const physics::Totals<Dim>& t0 = result.start;
+    std::vector<double> start{t0.mass, t0.kinetic_energy, t0.internal_energy};
+    for (int a = 0; a < Dim; ++a) start.push_back(t0.momentum[a]);
+    c.put_f64s("run/start_totals", start);
+  };
+  auto restore_run = [&](const output::CheckpointRecords& c) {
+    restore_state(c);
+    schedule.restore(c.f64("schedule/next_output"), static_cast<std::size_t>(c.i64("schedule/next_extra")));
+    const std::vector<double> start = c.f64s("run/start_totals");
+    if (start.size() != 3 + Dim) throw output::CheckpointError(c.origin() + ": record 'run/start_totals' is damaged");
+    result.start.mass = start[0];
+    result.start.kinetic_energy = start[1];
+    result.start.internal_energy = start[2];
+    for (int a = 0; a < Dim; ++a) result.start.momentum[a] = start[3 + a];
+  };
+
+  if (options.resume) {
+    restore_run(*options.resume);
+    // the series as the checkpoint knew it: snapshots written after it are written again
+    const std::vector<double> times = options.resume->f64s("series/times");
+    std::istringstream names(options.resume->text("series/names"));
+    std::vector<std::pair<double, std::string>> entries;
+    for (const double t : times) {
+      std::string name;
+      std::getline(names, name);
+      entries.emplace_back(t, name);
+      result.snapshots.push_back(dir / name);
+    }
+    if (snapshots) series.emplace(dir / (stem + ".pvd"), std::move(entries));
+  } else if (snapshots) {
+    series.emplace(dir / (stem + ".pvd"));
+  }
 
   auto write_snapshot = [&] {
     const double t0 = omp_get_wtime();
@@ -196,26 +351,66 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
     result.snapshots.push_back(dir / name);
     shares_.output += omp_get_wtime() - t0;
   };
+  auto write_checkpoint = [&] {
+    const double t0 = omp_get_wtime();
+    output::CheckpointRecords c;
+    save_run(c);
+    const fs::path file = checkpoint_path(dir, stem, step_);
+    output::write_checkpoint(file, c);  // whole, before the older ones go
+    prune_checkpoints(dir, stem);
+    result.checkpoint = file;
+    shares_.output += omp_get_wtime() - t0;
+  };
+  // One cycle: the Courant step (clipped to the next output time), and the
+  // snapshot when one is due (not when repeating cycles already written).
+  auto cycle = [&](bool write) {
+    const double dt = schedule.step(time_, time_step());
+    advance(dt);
+    if (schedule.due(time_, dt)) {
+      if (snapshots && write) write_snapshot();
+      schedule.passed(time_, dt);
+    }
+    return dt;
+  };
 
-  result.start = physics::totals(p_);
-  OutputSchedule schedule(plan_.end_time, plan_.output_interval, plan_.output_times);
+  // The last good state in memory, renewed every kGoodStateEvery cycles: a
+  // run stopped by a non-physical state at cycle n repeats the cycles from
+  // it to n - 1 (bitwise as before) and writes that state.
+  constexpr long kGoodStateEvery = 100;
+  output::CheckpointRecords good;
+  save_run(good);
+  const InterruptGuard interrupt;
+  result.first_step = step_;
   try {
-    if (snapshots) write_snapshot();
+    if (snapshots && !options.resume) write_snapshot();
     while (!schedule.finished(time_) && step_ < max_steps) {
-      const double dt = schedule.step(time_, time_step());
-      advance(dt);
-      if (schedule.due(time_, dt)) {
-        if (snapshots) write_snapshot();
-        schedule.passed(time_, dt);
-      }
+      if ((result.interrupted_by = InterruptGuard::requested()) != 0) break;
+      const double dt = cycle(true);
+      if (options.checkpoint_every > 0 && step_ % options.checkpoint_every == 0) write_checkpoint();
+      if (step_ % kGoodStateEvery == 0) save_run(good);  // (each record replaced)
       if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
         std::cout << "step " << step_ << "  t = " << time_ << "  dt = " << dt << "  pairs "
                   << neighbours_.pairs().pairs() << "\n" << std::flush;
     }
-    if (snapshots && (series->entries().empty() || series->entries().back().first < time_)) write_snapshot();
+    if (!result.interrupted_by) result.interrupted_by = InterruptGuard::requested();
   } catch (const RunError& e) {
     result.failure = e;
+    const long bad_step = step_;
+    std::string kept = " Nothing after the last snapshot could be kept.";
+    try {
+      restore_run(good);
+      while (step_ < bad_step - 1) cycle(false);
+      kept = " The last good state (step " + std::to_string(step_) + ", t = " + show_time(time_) +
+             " s) is in the last snapshot and checkpoint.";
+    } catch (const std::exception& again) {
+      kept = std::string(" Repeating the cycles to the last good state failed too: ") + again.what();
+    }
+    result.failure = RunError(std::string(e.what()) + "." + kept);
   }
+  // Every way a run ends leaves its last state as a snapshot; a checkpoint
+  // when asked for, and always after a signal or a non-physical state.
+  if (snapshots && (series->entries().empty() || series->entries().back().first < time_)) write_snapshot();
+  if (options.checkpoint_every > 0 || result.interrupted_by || result.failure) write_checkpoint();
 
   result.steps = step_;
   result.time = time_;
@@ -230,7 +425,10 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   output::JsonObject summary;
   summary.set("deck", plan_.deck_file);
   summary.set("title", plan_.title);
-  summary.set("status", result.failure ? std::string("failed: ") + result.failure->what() : std::string("completed"));
+  std::string status = "completed";
+  if (result.failure) status = std::string("failed: ") + result.failure->what();
+  if (result.interrupted_by) status = std::string("interrupted: ") + signal_name(result.interrupted_by);
+  summary.set("status", status);
   summary.set("dimension", static_cast<long>(Dim));
   summary.set("particles", static_cast<long>(p_.real()));
   summary.set("threads", static_cast<long>(omp_get_max_threads()));
@@ -238,9 +436,11 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   summary.set("time", result.time);
   summary.set("end_time", plan_.end_time);
   summary.set("wall_seconds", result.wall_seconds);
-  summary.set("cycles_per_second", result.wall_seconds > 0 ? result.steps / result.wall_seconds : 0.0);
+  summary.set("first_step", result.first_step);
+  const double cycles = static_cast<double>(result.steps - result.first_step);  // of this run (a restart's own)
+  summary.set("cycles_per_second", result.wall_seconds > 0 ? cycles / result.wall_seconds : 0.0);
   summary.set("particle_cycles_per_second",
-              result.wall_seconds > 0 ? result.steps * static_cast<double>(p_.real()) / result.wall_seconds : 0.0);
+              result.wall_seconds > 0 ? cycles * static_cast<double>(p_.real()) / result.wall_seconds : 0.0);
   summary.set("neighbour_builds", static_cast<long>(result.neighbour_builds));
   summary.set("pairs", static_cast<long>(result.pairs));
   summary.set("pair_rows", std::string(result.vector_rows ? "8-lane (AVX-512)" : "scalar"));
@@ -255,6 +455,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   summary.set("seconds", shares);
   summary.set("start", totals_json(result.start));
   summary.set("end", totals_json(result.end));
+  summary.set("checkpoint", result.checkpoint.empty() ? std::string() : result.checkpoint.filename().string());
   summary.set("resolved", plan_.resolved);
   output::write_json_atomically(dir / "summary.json", summary);
   return result;

@@ -22,6 +22,7 @@
 #include "physics/smoothing_length.hpp"
 #include "physics/state_update.hpp"
 #include "physics/viscosity.hpp"
+#include "output/checkpoint_file.hpp"
 #include "output/summary_json.hpp"
 #include "src/deck.hpp"
 
@@ -34,6 +35,11 @@ struct RunOptions {
   bool no_output = false;                   ///< no snapshots (summary.json still written)
   bool quiet = false;
   long progress_every = 100;                ///< cycles between progress lines
+  /// Write a checkpoint every N cycles and at the end of the run (0: only
+  /// when a signal stops the run or a non-physical state does).
+  long checkpoint_every = 0;
+  /// Continue the run this checkpoint holds (sph restart) instead of starting at t = 0.
+  std::shared_ptr<const output::CheckpointRecords> resume;
 };
 
 /// A run that stopped on a bad state; the message names step, time, particle, field.
@@ -48,7 +54,8 @@ struct TimeShares {
 
 template <int Dim>
 struct RunResult {
-  long steps = 0;
+  long first_step = 0;  ///< the cycle the run began at (0, or a restart's checkpoint)
+  long steps = 0;       ///< the cycle it ended at
   double time = 0.0;
   double wall_seconds = 0.0;
   TimeShares shares;
@@ -58,8 +65,13 @@ struct RunResult {
   physics::Totals<Dim> start, end;
   std::vector<std::filesystem::path> snapshots;
   /// Set when the run stopped on a non-physical state (everything up to the
-  /// last snapshot and summary.json is written); empty when it completed.
+  /// last snapshot and summary.json is written, and a checkpoint of the last
+  /// good state); empty when it completed.
   std::optional<RunError> failure;
+  /// The signal (SIGINT, SIGTERM, SIGHUP) that stopped the run, or 0.
+  int interrupted_by = 0;
+  /// The last checkpoint written (empty: none).
+  std::filesystem::path checkpoint;
 };
 
 /// What the cycle reads of the deck, resolved once at set-up: no deck string
@@ -104,8 +116,19 @@ class Simulation {
     while (time_ < t * (1.0 - 1e-14)) advance(std::min(time_step(), t - time_));
   }
   /// Run to the deck's end_time (or max_steps), writing output as the deck
-  /// says; a stop on a non-physical state comes back as result.failure.
+  /// says; a stop on a non-physical state comes back as result.failure, a
+  /// stop on a signal as result.interrupted_by.
   [[nodiscard]] RunResult<Dim> run(const RunOptions& options);
+
+  /// The state at the end of the current cycle, as checkpoint records: every
+  /// field of the particle table (images included), time and cycle, the
+  /// neighbour list's build positions and radius, the boundaries' images,
+  /// the reordering and smoothing-length rule's state. From these,
+  /// restore_state() continues bitwise as the run would have.
+  void save_state(output::CheckpointRecords& c) const;
+  /// Replace the state by a checkpoint's (one made for this deck); throws
+  /// output::CheckpointError when the records do not fit this table.
+  void restore_state(const output::CheckpointRecords& c);
 
   physics::Particles<Dim>& particles() { return p_; }
   const physics::Particles<Dim>& particles() const { return p_; }
