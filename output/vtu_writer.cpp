@@ -3,8 +3,10 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
+#include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
+#include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -127,26 +129,61 @@ vtkSmartPointer<vtkUnstructuredGrid> build_grid(const Frame& f) {
   return grid;
 }
 
+// VTK reports an error through vtkErrorMacro, which prints several lines (source file, object address,
+// pipeline request) unless the reporting object has an observer; this observer keeps the first message's
+// own words instead, for the one-line exception.
+class KeepMessage : public vtkCommand {
+ public:
+  static KeepMessage* New() { return new KeepMessage; }
+  void Execute(vtkObject*, unsigned long, void* text) override {
+    if (text && message.empty()) message = own_words(static_cast<const char*>(text));
+  }
+  std::string message;
+
+ private:
+  // The text is "ERROR: In <file>, line <n>\n<Class> (<address>): <message>\n\n"; the message may go on
+  // over more lines (a pipeline request), of which the first says what failed.
+  static std::string own_words(const std::string& text) {
+    std::size_t from = text.find('\n');
+    from = from == std::string::npos ? 0 : from + 1;
+    std::string line = text.substr(from, text.find('\n', from) - from);
+    const std::size_t object = line.find("): ");
+    return object == std::string::npos ? line : line.substr(object + 3);
+  }
+};
+
+// The .vtu's bytes, serialised in memory: VTK's own file output is not trusted with a full disk (its
+// out-of-space path prints a multi-line error and reports only "OutOfDiskSpaceError", and has been
+// reported to crash in VTK 9.1), so write_file_atomically writes them. Same bytes as VTK's file output.
+std::string serialise(vtkUnstructuredGrid* grid, const std::filesystem::path& file) {
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputData(grid);
+  writer->WriteToOutputStringOn();
+  writer->SetDataModeToBinary();     // inline: ParaView 5.11 refuses VTK 9.1's appended files
+  writer->SetCompressorTypeToLZ4();  // see vtu_writer.hpp: the cheaper compressor
+  // The writer and its executive are the objects that report in Write(); their errors go into the exception.
+  vtkNew<KeepMessage> keep;
+  writer->AddObserver(vtkCommand::ErrorEvent, keep);
+  writer->AddObserver(vtkCommand::WarningEvent, keep);
+  writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, keep);
+  writer->GetExecutive()->AddObserver(vtkCommand::WarningEvent, keep);
+  const int ok = writer->Write();
+  const unsigned long code = writer->GetErrorCode();
+  if (ok == 0 || code != vtkErrorCode::NoError) {
+    const char* what = vtkErrorCode::GetStringFromErrorCode(code);
+    throw std::runtime_error("cannot write '" + file.string() + "': VTK could not serialise the grid (" +
+                             (keep->message.empty() ? std::string(what ? what : "unknown error") : keep->message) +
+                             ")");
+  }
+  return writer->GetOutputString();
+}
+
 }  // namespace
 
 void write_vtu(const std::filesystem::path& file, const Frame& frame) {
   validate(frame);
   const vtkSmartPointer<vtkUnstructuredGrid> grid = build_grid(frame);
-
-  write_file_atomically(file, [&grid](const std::filesystem::path& tmp) {
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetInputData(grid);
-    writer->SetFileName(tmp.c_str());
-    writer->SetDataModeToBinary();
-    writer->SetCompressorTypeToLZ4();  // see vtu_writer.hpp: the cheaper compressor
-    const int ok = writer->Write();
-    const unsigned long code = writer->GetErrorCode();
-    if (ok == 0 || code != vtkErrorCode::NoError) {
-      const char* what = vtkErrorCode::GetStringFromErrorCode(code);
-      throw std::runtime_error(std::string("vtkXMLUnstructuredGridWriter failed (") +
-                               (what ? what : "unknown error") + ")");
-    }
-  });
+  write_file_atomically(file, serialise(grid, file));
 }
 
 }  // namespace sph::output

@@ -17,11 +17,12 @@ namespace sph::output {
 //    frame.step), which ParaView uses as the time of the data set.
 // Encoding: inline binary, LZ4-compressed (no appended section: ParaView 5.11
 // on Debian 12 rejects VTK 9.1's appended files). LZ4 rather than zlib: faster
-// to write, for larger files (perf/README.md). The file is written
-// atomically (atomic_file.hpp).
+// to write, for larger files (perf/README.md). VTK serialises the grid in
+// memory; the bytes are written atomically (atomic_file.hpp), not by VTK.
 // Throws std::invalid_argument for a malformed frame (dim not 1..3, null data,
 // components not 1..3 or 9, empty or repeated array names, step not an int) and
-// std::runtime_error naming file if VTK cannot write it.
+// std::runtime_error of one line naming file and the OS error if it cannot be
+// written (VTK prints nothing: its messages go into the exception).
 void write_vtu(const std::filesystem::path& file, const Frame& frame);
 
 }  // namespace sph::output

@@ -7,7 +7,6 @@
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkType.h>
@@ -16,6 +15,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -270,16 +271,16 @@ TEST_CASE("write_vtu rejects malformed frames and reports unwritable files", "[v
   f.dim = 2;
   REQUIRE(dir.listing().empty());
 
-  // A directory that does not exist: VTK cannot open the file.
+  // A directory that does not exist: the temporary cannot be created, and the message says so in one line.
   const fs::path bad = dir.path / "no_such_dir" / "f.vtu";
-  vtkObject::GlobalWarningDisplayOff();  // VTK would print its own error too
   try {
     write_vtu(bad, f);
     FAIL("write_vtu into a missing directory did not throw");
   } catch (const std::runtime_error& e) {
-    CHECK(std::string(e.what()).find(bad.string()) != std::string::npos);
+    const std::string what = e.what();
+    CHECK(what.rfind("cannot write '" + bad.string() + "': " + std::strerror(ENOENT), 0) == 0);
+    CHECK(what.find('\n') == std::string::npos);
   }
-  vtkObject::GlobalWarningDisplayOn();
   REQUIRE(dir.listing().empty());
 }
 
@@ -372,35 +373,140 @@ TEST_CASE("JsonObject dumps ordered, escaped, exact text", "[json]") {
   REQUIRE(slurp(dir.path / "summary.json") == expected + "\n");
 }
 
-TEST_CASE("a failed atomic write leaves the target unchanged and no temporary", "[atomic]") {
+namespace {
+
+// The writer's system calls replaced for one scope (atomic_file.hpp's seam).
+struct InjectedCalls {
+  testing::FileCalls before;
+  explicit InjectedCalls(testing::FileCalls calls) : before(testing::set_file_calls(calls)) {}
+  ~InjectedCalls() { testing::set_file_calls(before); }
+};
+
+// A disk that fills after 4 bytes: the first write takes 4, the next fails.
+std::size_t bytes_until_full = 0;
+ssize_t write_until_full(int fd, const void* data, size_t size) {
+  if (bytes_until_full == 0) {
+    errno = ENOSPC;
+    return -1;
+  }
+  const ssize_t n = ::write(fd, data, std::min(size, bytes_until_full));
+  if (n > 0) bytes_until_full -= static_cast<std::size_t>(n);
+  return n;
+}
+
+// A slow, interruptible device: every other call is interrupted, the others take 3 bytes at most.
+int write_calls = 0;
+ssize_t write_in_dribbles(int fd, const void* data, size_t size) {
+  if (write_calls++ % 2 == 0) {
+    errno = EINTR;
+    return -1;
+  }
+  return ::write(fd, data, std::min<size_t>(size, 3));
+}
+
+int fsync_fails(int) {
+  errno = EIO;
+  return -1;
+}
+
+// The failure's message: one line, the target, the OS error, and the temporary it was writing.
+void check_failure_message(const std::string& what, const fs::path& target, int error) {
+  CHECK(what.rfind("cannot write '" + target.string() + "': " + std::strerror(error) + " (", 0) == 0);
+  CHECK(what.find(target.string() + ".tmp.") != std::string::npos);
+  CHECK(what.find('\n') == std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("a disk that fills during an atomic write: the OS error, the old file, no temporary", "[atomic]") {
   TempDir dir;
   const fs::path target = dir.path / "data.txt";
   write_text_atomically(target, "old content");
   REQUIRE(slurp(target) == "old content");
 
-  fs::path seen_tmp;
-  try {
-    write_file_atomically(target, [&](const fs::path& tmp) {
-      seen_tmp = tmp;
-      std::ofstream(tmp) << "half of the new";
-      throw std::runtime_error("boom");
-    });
-    FAIL("the exception was swallowed");
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    CHECK(what.find(target.string()) != std::string::npos);
-    CHECK(what.find("boom") != std::string::npos);
+  {
+    bytes_until_full = 4;
+    InjectedCalls full{{write_until_full, nullptr}};
+    try {
+      write_text_atomically(target, "the new content, longer than the disk");
+      FAIL("a write to a full disk did not throw");
+    } catch (const std::runtime_error& e) {
+      check_failure_message(e.what(), target, ENOSPC);
+    }
   }
-  REQUIRE(seen_tmp.parent_path() == target.parent_path());
   REQUIRE(slurp(target) == "old content");
-  REQUIRE_FALSE(fs::exists(seen_tmp));
   REQUIRE(dir.listing() == std::vector<std::string>{"data.txt"});
 
-  // A callback that produces nothing is a failure too (the rename fails).
-  REQUIRE_THROWS_AS(write_file_atomically(target, [](const fs::path&) {}), std::runtime_error);
+  {
+    InjectedCalls broken{{nullptr, fsync_fails}};
+    try {
+      write_file_atomically(target, std::string_view("synced? no"));
+      FAIL("a failed fsync did not throw");
+    } catch (const std::runtime_error& e) {
+      check_failure_message(e.what(), target, EIO);
+    }
+  }
   REQUIRE(slurp(target) == "old content");
+  REQUIRE(dir.listing() == std::vector<std::string>{"data.txt"});
 
   write_text_atomically(target, "new content");
   REQUIRE(slurp(target) == "new content");
   REQUIRE(dir.listing() == std::vector<std::string>{"data.txt"});
+}
+
+TEST_CASE("an atomic write goes on through partial and interrupted writes", "[atomic]") {
+  TempDir dir;
+  const fs::path target = dir.path / "data.bin";
+  std::string bytes;
+  for (int k = 0; k < 1000; ++k) bytes += static_cast<char>(k * 37);  // every byte value, NULs included
+  write_calls = 0;
+  {
+    InjectedCalls dribble{{write_in_dribbles, nullptr}};
+    write_file_atomically(target, bytes);
+  }
+  REQUIRE(write_calls > 600);  // ~334 partial writes and as many interruptions
+  REQUIRE(slurp(target) == bytes);
+  REQUIRE(dir.listing() == std::vector<std::string>{"data.bin"});
+}
+
+TEST_CASE("an unwritable folder or target is a one-line error with the OS's reason", "[atomic]") {
+  TempDir dir;
+  write_text_atomically(dir.path / "file", "a regular file");
+
+  // A folder below a regular file: even root cannot create it (ENOTDIR).
+  const fs::path below_file = dir.path / "file" / "data.txt";
+  try {
+    write_text_atomically(below_file, "x");
+    FAIL("a write below a regular file did not throw");
+  } catch (const std::runtime_error& e) {
+    check_failure_message(e.what(), below_file, ENOTDIR);
+  }
+
+  // A target that is a folder with content: the temporary is written, the rename refused, the temporary removed.
+  fs::create_directories(dir.path / "folder" / "inside");
+  try {
+    write_text_atomically(dir.path / "folder", "x");
+    FAIL("a rename onto a folder did not throw");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    CHECK(what.find("renaming its temporary") != std::string::npos);
+    CHECK(what.find('\n') == std::string::npos);
+  }
+  auto names = dir.listing();
+  std::sort(names.begin(), names.end());
+  REQUIRE(names == std::vector<std::string>{"file", "folder"});
+}
+
+TEST_CASE("temporary_owner reads the pid of the writer's temporaries only", "[atomic]") {
+  REQUIRE(temporary_owner("sod_000003.vtu.tmp.4242.17") == pid_t(4242));
+  REQUIRE(temporary_owner("summary.json.tmp.1.0") == pid_t(1));
+  REQUIRE_FALSE(temporary_owner("sod_000003.vtu"));
+  REQUIRE_FALSE(temporary_owner(".tmp.4242.17"));  // no name before it
+  REQUIRE_FALSE(temporary_owner("notes.tmp.txt"));
+  REQUIRE_FALSE(temporary_owner("a.tmp.42."));
+  REQUIRE_FALSE(temporary_owner("a.tmp..7"));
+  REQUIRE_FALSE(temporary_owner("a.tmp.4x2.7"));
+  REQUIRE_FALSE(temporary_owner("a.tmp.0.7"));
+  REQUIRE_FALSE(temporary_owner("a.tmp.99999999999999.7"));  // past any pid_t
+  REQUIRE_FALSE(temporary_owner("a.temp.42.7"));
 }
