@@ -2,6 +2,7 @@
 # Knows nothing of physics; depends on VTK only.
 add_library(sph_output STATIC
   atomic_file.cpp
+  output_directory.cpp
   vtu_writer.cpp
   pvd_series.cpp
   summary_json.cpp)

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "output/atomic_file.hpp"
+#include "output/output_directory.hpp"
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
@@ -180,7 +181,8 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   const fs::path dir = options.out.value_or(plan_.output_directory);
   const bool snapshots = plan_.output_enabled && !options.no_output;
   const std::string& stem = plan_.stem;
-  fs::create_directories(dir);
+  // A killed run's temporaries and an earlier run's snapshots of this stem would mislead: removed, and said.
+  for (const std::string& line : output::prepare_directory(dir, stem, snapshots).report()) std::cout << line << "\n";
   // The run as resolved (every key, its unit and origin): `sph run DIR/resolved.toml` repeats it.
   output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
   std::optional<output::PvdSeries> series;

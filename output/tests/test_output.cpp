@@ -31,6 +31,7 @@
 
 #include "output/atomic_file.hpp"
 #include "output/frame.hpp"
+#include "output/output_directory.hpp"
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
@@ -509,4 +510,73 @@ TEST_CASE("temporary_owner reads the pid of the writer's temporaries only", "[at
   REQUIRE_FALSE(temporary_owner("a.tmp.0.7"));
   REQUIRE_FALSE(temporary_owner("a.tmp.99999999999999.7"));  // past any pid_t
   REQUIRE_FALSE(temporary_owner("a.temp.42.7"));
+}
+
+TEST_CASE("prepare_directory removes stale temporaries and an earlier series, and says which", "[directory]") {
+  TempDir dir;
+  const std::string dead = "999999999";  // past Linux's PID_MAX_LIMIT (2^22): no such process
+  const std::string own = std::to_string(::getpid());
+  const std::string alive = std::to_string(::getppid());  // the test runner: a writer that may still be busy
+  const std::vector<std::string> files{"sod.pvd",
+                                       "sod_000000.vtu",
+                                       "sod_000001.vtu",
+                                       "sod_000002.vtu",
+                                       "sod_000003.vtu.tmp." + dead + ".5",
+                                       "summary.json.tmp." + own + ".0",
+                                       "resolved.toml.tmp." + alive + ".2",
+                                       "sod_hi.pvd",
+                                       "sod_hi_000000.vtu",
+                                       "sod_0001.vtu",
+                                       "sod_000001.vtu.bak",
+                                       "notes.tmp.txt",
+                                       "resolved.toml"};
+  for (const std::string& name : files) std::ofstream(dir.path / name) << name;
+  fs::create_directories(dir.path / "sod_000009.vtu");  // a folder by that name is not a snapshot
+
+  // A run without snapshots keeps the earlier series (its .pvd still lists what is there).
+  DirectoryCleanup kept = prepare_directory(dir.path, "sod", false);
+  REQUIRE(kept.temporaries ==
+          std::vector<std::string>{"sod_000003.vtu.tmp." + dead + ".5", "summary.json.tmp." + own + ".0"});
+  REQUIRE(kept.snapshots.empty());
+  REQUIRE_FALSE(kept.series_index);
+  REQUIRE(kept.report() ==
+          std::vector<std::string>{"removed 2 temporaries of an interrupted run in " + dir.path.string() +
+                                   ": sod_000003.vtu.tmp." + dead + ".5, summary.json.tmp." + own + ".0"});
+  REQUIRE(fs::exists(dir.path / "sod_000000.vtu"));
+
+  DirectoryCleanup cleared = prepare_directory(dir.path, "sod", true);
+  REQUIRE(cleared.temporaries.empty());
+  REQUIRE(cleared.snapshots == std::vector<std::string>{"sod_000000.vtu", "sod_000001.vtu", "sod_000002.vtu"});
+  REQUIRE(cleared.series_index);
+  REQUIRE(cleared.report() ==
+          std::vector<std::string>{"removed 3 snapshots of an earlier run, " + (dir.path / "sod_NNNNNN.vtu").string() +
+                                   " (sod_000000.vtu .. sod_000002.vtu), and its index " +
+                                   (dir.path / "sod.pvd").string()});
+  auto names = dir.listing();
+  std::sort(names.begin(), names.end());
+  REQUIRE(names == std::vector<std::string>{"notes.tmp.txt", "resolved.toml", "resolved.toml.tmp." + alive + ".2",
+                                            "sod_000001.vtu.bak", "sod_000009.vtu", "sod_0001.vtu", "sod_hi.pvd",
+                                            "sod_hi_000000.vtu"});
+
+  // Nothing left to remove: nothing said.
+  REQUIRE(prepare_directory(dir.path, "sod", true).report().empty());
+}
+
+TEST_CASE("prepare_directory creates the folder, or says why it cannot", "[directory]") {
+  TempDir dir;
+  const fs::path nested = dir.path / "a" / "b";
+  REQUIRE(prepare_directory(nested, "run", true).report().empty());
+  REQUIRE(fs::is_directory(nested));
+
+  std::ofstream(dir.path / "file") << "x";
+  for (const fs::path& bad : {dir.path / "file" / "out", dir.path / "file"}) {
+    try {
+      prepare_directory(bad, "run", true);
+      FAIL("an output folder at or below a regular file was accepted");
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      CHECK(what.find("'" + bad.string() + "'") != std::string::npos);
+      CHECK(what.find(std::strerror(ENOTDIR)) != std::string::npos);
+    }
+  }
 }
