@@ -19,13 +19,18 @@ if(BUILD_TESTING)
   sph_exit_code_test(threads_not_a_number 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --threads two)
   sph_exit_code_test(missing_deck_file 2 run ${PROJECT_SOURCE_DIR}/cases/no_such_deck.toml)
   sph_exit_code_test(bad_deck_value 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.courant=-1)
+  sph_exit_code_test(output_folder_below_a_file 1 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --quiet
+                     --out ${PROJECT_SOURCE_DIR}/cases/sod.toml/out)
   sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
                      --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
 endif()
 
 if(BUILD_TESTING)
-  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp)
+  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp tests/test_output_faults.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # test_output_faults.cpp runs the sph binary in a child process (a file-size limit, unwritable folders).
+  set_source_files_properties(tests/test_output_faults.cpp PROPERTIES COMPILE_DEFINITIONS SPH_BINARY="$<TARGET_FILE:sph>")
+  add_dependencies(test_driver sph)
   catch_discover_tests(test_driver WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()
