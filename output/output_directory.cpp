@@ -70,8 +70,9 @@ DirectoryCleanup prepare_directory(const fs::path& directory, const std::string&
   std::error_code ec;
   fs::create_directories(directory, ec);
   if (ec) fail("cannot create output folder", directory, ec);
-  if (!fs::is_directory(directory, ec))
-    fail("cannot use as output folder", directory, std::make_error_code(std::errc::not_a_directory));
+  const bool folder = fs::is_directory(directory, ec);
+  if (ec) fail("cannot use as output folder", directory, ec);
+  if (!folder) fail("cannot use as output folder", directory, std::make_error_code(std::errc::not_a_directory));
 
   DirectoryCleanup cleanup;
   cleanup.directory = directory;
