@@ -25,14 +25,19 @@ if(BUILD_TESTING)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_interrupt.py $<TARGET_FILE:sph>
                    ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/interrupt_runs)
   set_tests_properties(sph_interrupt_and_restart PROPERTIES TIMEOUT 600)
+  sph_exit_code_test(output_folder_below_a_file 1 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --quiet
+                     --out ${PROJECT_SOURCE_DIR}/cases/sod.toml/out)
   sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
                      --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
 endif()
 
 if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
-                 tests/test_checkpoint.cpp)
+                 tests/test_checkpoint.cpp tests/test_output_faults.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # test_output_faults.cpp runs the sph binary in a child process (a file-size limit, unwritable folders).
+  set_source_files_properties(tests/test_output_faults.cpp PROPERTIES COMPILE_DEFINITIONS SPH_BINARY="$<TARGET_FILE:sph>")
+  add_dependencies(test_driver sph)
   catch_discover_tests(test_driver WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()

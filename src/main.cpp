@@ -2,6 +2,7 @@
 //   sph run DECK [--threads N] [--out DIR] [--set section.key=value ...] [--max-steps N] [--no-output]
 //   sph restart DIR|FILE [--max-steps N] [--threads N] [--checkpoint-every N]
 //   sph keys     (every deck key: unit, default or derived rule, range or choices, variant, meaning)
+#include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -90,6 +91,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // A file-size limit (ulimit -f, a quota) then fails the write with EFBIG,
+  // which the writer reports (exit 1), instead of killing sph mid-file.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (keys->parsed()) {
     std::cout << describe_deck_keys();
     return 0;

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "output/atomic_file.hpp"
+#include "output/output_directory.hpp"
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
@@ -287,7 +288,9 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   const fs::path dir = options.out.value_or(plan_.output_directory);
   const bool snapshots = plan_.output_enabled && !options.no_output;
   const std::string& stem = plan_.stem;
-  fs::create_directories(dir);
+  // A killed run's temporaries and an earlier run's snapshots of this stem would mislead: removed, and said
+  // (a restart keeps the series it continues).
+  for (const std::string& line : output::prepare_directory(dir, stem, snapshots && !options.resume).report()) std::cout << line << "\n";
   // The run as resolved (every key, its unit and origin): `sph run DIR/resolved.toml` repeats it.
   // A restart keeps the one its run began with.
   if (!options.resume) output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
