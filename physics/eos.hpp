@@ -19,6 +19,7 @@ struct EosState {
 /// Ideal gas P = (gamma - 1) rho e (the paper's shock tube and explosion).
 struct IdealGas {
   static constexpr Choice choice{"ideal_gas", "P = (gamma - 1) rho e (the paper's shock tube and explosion)"};
+  static constexpr bool energy_from_zero = true;  ///< e >= 0 (physics/state_update.hpp: find_negative_energy)
   double gamma = 1.4;
   EosState operator()(double rho, double e) const {
     const double p = (gamma - 1.0) * rho * e;
@@ -30,6 +31,7 @@ struct IdealGas {
 /// The offset form lets two fluids of different c share a contact pressure.
 struct IsothermalGas {
   static constexpr Choice choice{"isothermal", "P = P0 + c^2 (rho - rho0) (the paper's Rayleigh-Taylor fluids)"};
+  static constexpr bool energy_from_zero = false;  ///< P does not depend on e
   double sound_speed = 1.0;
   double reference_density = 0.0;
   double reference_pressure = 0.0;
@@ -48,6 +50,7 @@ struct IsothermalGas {
 /// c^2 is floored at (0.1 c0)^2 so that expanded states keep a sound speed.
 struct MieGruneisen {
   static constexpr Choice choice{"mie_gruneisen", "the paper's eq. (9) with Table 1 metals (impacts, jet)"};
+  static constexpr bool energy_from_zero = false;  ///< e counts from the reference state (rho0, e = 0)
   enum class Form { consistent, literal };
   double k1 = 0, k2 = 0, k3 = 0;  ///< [Pa]
   double gamma0 = 0;              ///< Grüneisen Gamma

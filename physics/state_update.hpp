@@ -85,6 +85,34 @@ Totals<Dim> totals(const Particles<Dim>& p) {
 
 /// A particle whose state is not finite (or whose density or smoothing
 /// length is not positive), with the offending field.
+/// Floors a deck may set per material (material.energy_floor,
+/// material.density_floor): after each step a specific internal energy or a
+/// density below its floor is raised to it, where without one the run stops
+/// (find_bad_particle: e < 0, rho <= 0). Raising e adds energy the equations
+/// did not make; the run counts the values raised.
+struct StateFloor {
+  double energy = -std::numeric_limits<double>::infinity();   ///< [J/kg]; -inf: none
+  double density = -std::numeric_limits<double>::infinity();  ///< [kg/m^3]; -inf: none
+  bool any() const {
+    return energy > -std::numeric_limits<double>::infinity() || density > -std::numeric_limits<double>::infinity();
+  }
+};
+
+/// Raise the real particles' e and rho to their material's floors; returns
+/// how many values were raised.
+template <int Dim>
+std::size_t apply_floors(Particles<Dim>& p, const std::vector<StateFloor>& floor_of_material) {
+  const std::size_t n = p.real();
+  std::size_t raised = 0;
+#pragma omp parallel for schedule(static) reduction(+ : raised)
+  for (std::size_t i = 0; i < n; ++i) {
+    const StateFloor& f = floor_of_material[static_cast<std::size_t>(p.material[i])];
+    if (p.e[i] < f.energy) p.e[i] = f.energy, ++raised;
+    if (p.rho[i] < f.density) p.rho[i] = f.density, ++raised;
+  }
+  return raised;
+}
+
 struct BadParticle {
   std::size_t index;
   std::string field;
@@ -153,6 +181,25 @@ std::optional<BadParticle> find_bad_particle(const Particles<Dim>& p) {
   if (first == std::numeric_limits<std::int64_t>::max()) return std::nullopt;
   for (std::size_t i = 0; i < n; ++i)
     if (p.id[i] == first) return bad_field(p, i);
+  return std::nullopt;
+}
+
+/// The real particle with the smallest id whose specific internal energy is
+/// below 0 in a material where e counts from absolute zero
+/// (EquationOfState's energy_from_zero: an ideal gas, whose pressure
+/// (gamma - 1) rho e would be a tension), if any. Where e counts from a
+/// reference state (Mie-Gruneisen: cooling below it on expansion; the
+/// isothermal fluids, whose pressure ignores it) e < 0 is a state, not a fault.
+template <int Dim>
+std::optional<BadParticle> find_negative_energy(const Particles<Dim>& p, const std::vector<char>& energy_from_zero) {
+  const std::size_t n = p.real();
+  std::int64_t first = std::numeric_limits<std::int64_t>::max();
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.e[i] < 0.0 && energy_from_zero[static_cast<std::size_t>(p.material[i])] && p.id[i] < first) first = p.id[i];
+  if (first == std::numeric_limits<std::int64_t>::max()) return std::nullopt;
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.id[i] == first) return BadParticle{i, "specific_internal_energy", p.e[i]};
   return std::nullopt;
 }
 

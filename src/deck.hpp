@@ -18,6 +18,7 @@
 #include "physics/artificial_stress.hpp"
 #include "physics/eos.hpp"
 #include "physics/spall.hpp"
+#include "physics/state_update.hpp"
 #include "physics/viscosity.hpp"
 #include "src/units.hpp"
 
@@ -38,6 +39,7 @@ struct MaterialSpec {
   std::string name;
   physics::EquationOfState eos;
   physics::SpallCutoff spall;   ///< tensile limit with failure (none unless material.minimum_pressure)
+  physics::StateFloor floor;    ///< e and rho floors (none unless material.energy_floor / density_floor)
   double reference_density{};   ///< default block density [kg/m^3] (0: none); from the EOS's rho0
 };
 

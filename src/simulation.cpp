@@ -94,6 +94,10 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
     material_names_.push_back(m.name);
     eos_.push_back(m.eos);
     spall_.push_back(m.spall);
+    floor_.push_back(m.floor);
+    floors_ = floors_ || m.floor.any();
+    energy_from_zero_.push_back(std::visit([](const auto& eos) { return eos.energy_from_zero; }, m.eos));
+    check_energy_ = check_energy_ || energy_from_zero_.back();
   }
   rates_ = physics::make_rate_evaluator<Dim>({deck.kernel, deck.formulation, deck.kernel_symmetrisation});
   support_ = rates_->support();
@@ -181,6 +185,7 @@ void Simulation<Dim>::advance(double dt) {
   if (settings_.density == physics::DensityMode::summation) std::copy(rho_summed_.begin(), rho_summed_.end(), p_.rho.begin());
   wall_reflections_ += boundaries_.enforce_walls(p_);
   std::visit([&](auto& rule) { rule.after_step(p_, neighbours_.pairs(), support_); }, smoothing_rule_);
+  if (floors_) floored_ += physics::apply_floors(p_, floor_);
   physics::update_eos(p_, eos_, spall_);
   time_ += dt;
   ++step_;
@@ -191,7 +196,9 @@ void Simulation<Dim>::advance(double dt) {
 
 template <int Dim>
 void Simulation<Dim>::check_state() const {
-  if (const auto bad = physics::find_bad_particle(p_)) {
+  std::optional<physics::BadParticle> bad = physics::find_bad_particle(p_);
+  if (!bad && check_energy_) bad = physics::find_negative_energy(p_, energy_from_zero_);
+  if (bad) {
     std::ostringstream msg;
     msg.precision(6);
     msg << "state is not physical at step " << step_ << ", t = " << time_ << " s: particle id " << p_.id[bad->index]
@@ -225,6 +232,7 @@ void Simulation<Dim>::save_state(output::CheckpointRecords& c) const {
     images.insert(images.end(), {static_cast<std::int64_t>(im.source), im.shift[0], im.shift[1], im.shift[2], im.wall});
   c.put("boundaries/images", Kind::i64, 5, images.size() / 5, images.data());
   c.put_i64("boundaries/wall_reflections", static_cast<std::int64_t>(wall_reflections_));
+  c.put_i64("state/floored_values", static_cast<std::int64_t>(floored_));
   // persist() only reads through the writer
   std::visit([&](auto& rule) { RuleWriter w{c}; rule.persist(w); },
              const_cast<physics::SmoothingLengthRule&>(smoothing_rule_));
@@ -274,6 +282,7 @@ void Simulation<Dim>::restore_state(const output::CheckpointRecords& c) {
   }
   boundaries_.restore_images(std::move(images));
   wall_reflections_ = static_cast<std::size_t>(c.i64("boundaries/wall_reflections"));
+  floored_ = static_cast<std::size_t>(c.i64("state/floored_values"));
   std::visit([&](auto& rule) { RuleReader r{c}; rule.persist(r); }, smoothing_rule_);
   check_state();
 }
@@ -450,6 +459,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   summary.set("snapshots", static_cast<long>(result.snapshots.size()));
   summary.set("boundary_images", static_cast<long>(p_.ghosts));
   summary.set("wall_reflections", static_cast<long>(wall_reflections_));
+  summary.set("floored_values", static_cast<long>(floored_));
   output::JsonObject shares;
   shares.set("neighbour", shares_.neighbour);
   shares.set("pair", shares_.pair);

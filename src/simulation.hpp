@@ -138,6 +138,7 @@ class Simulation {
   physics::RateEvaluator<Dim>& rates() { return *rates_; }
   const CycleSettings& settings() const { return settings_; }
   std::size_t wall_reflections() const { return wall_reflections_; }
+  std::size_t floored_values() const { return floored_; }
   double time() const { return time_; }
   long step() const { return step_; }
   double time_step() const { return physics::courant_time_step(p_, settings_.courant); }
@@ -154,6 +155,11 @@ class Simulation {
   physics::Particles<Dim> p_;
   std::vector<physics::EquationOfState> eos_;
   std::vector<physics::SpallCutoff> spall_;
+  std::vector<physics::StateFloor> floor_;  ///< per material; applied only when any is set
+  bool floors_ = false;
+  std::vector<char> energy_from_zero_;      ///< per material: e < 0 is not physical (its EOS)
+  bool check_energy_ = false;
+  std::size_t floored_ = 0;                 ///< values raised to a floor, so far
   neighbour::VerletList<Dim> neighbours_;
   std::unique_ptr<physics::RateEvaluator<Dim>> rates_;  ///< eqs. (3)-(5) and the summation density
   double support_ = 0.0;                                ///< the kernel's support in units of h

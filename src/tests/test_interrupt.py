@@ -10,6 +10,12 @@
 2. A second signal stops at once (killed by the signal).
 3. 100 cycles, then `sph restart` to 200, give snapshots bitwise identical to
    200 cycles straight (across thread counts: 1 then 2 against 2).
+4. A damaged or missing checkpoint is refused (exit 2).
+5. A non-physical state (Sod at 4e5 times the pressure ratio, no viscosity:
+   the ideal gas's e < 0 at cycle 1770) stops the run with exit 3 naming the
+   step, particle and field, and the last good state (cycle 1769) is the last
+   snapshot and the checkpoint; a restart from it meets the same state; an
+   energy floor (material.energy_floor) takes the run past it, counted.
 """
 import os
 import pathlib
@@ -129,6 +135,27 @@ r = run("restart", str(damaged / "sod_step0000000100.checkpoint"))
 check(r.returncode == 2 and "corrupted" in r.stderr, f"flipped byte: exit 2, says so: {r.returncode} {r.stderr}")
 r = run("restart", str(work / "no_such_run"))
 check(r.returncode == 2, f"no checkpoint: exit 2: {r.returncode} {r.stderr}")
+
+# 5. a non-physical state: exit 3, the last good state written
+unstable = ["--set", "block.0.specific_internal_energy=1e6", "--set", "viscosity.alpha=0", "--set", "viscosity.beta=0",
+            "--max-steps", "1800"]
+d = fresh("negative_energy")
+r = run("run", deck, *unstable, "--out", str(d))
+check(r.returncode == 3, f"negative energy: exit 3, got {r.returncode} ({r.stderr.strip()})")
+check("step 1770" in r.stderr and "specific_internal_energy = -" in r.stderr and "material 'gas'" in r.stderr,
+      f"the message names step, material and field: {r.stderr!r}")
+summary = json.loads((d / "summary.json").read_text())
+check(summary["steps"] == 1769 and summary["status"].startswith("failed: "), f"summary at the last good state: "
+      f"{summary['steps']} {summary['status'][:40]}")
+check(summary["checkpoint"] == "sod_step0000001769.checkpoint", f"checkpoint of the last good state: {summary['checkpoint']}")
+check(series(d, "sod")[-1][0] == summary["time"], "the last snapshot is the last good state")
+r = run("restart", str(d))
+check(r.returncode == 3 and "step 1770" in r.stderr, f"a restart meets the same state: {r.returncode} {r.stderr!r}")
+d = fresh("negative_energy_floor")
+r = run("run", deck, *unstable, "--set", "material.0.energy_floor=0", "--out", str(d))
+summary = json.loads((d / "summary.json").read_text())
+check(summary["steps"] > 1770 and summary["floored_values"] > 0,
+      f"a floor goes past it: {summary['steps']} cycles, {summary['floored_values']} values raised")
 
 print("test_interrupt:", "FAILED " + str(len(failures)) if failures else "all passed")
 sys.exit(1 if failures else 0)
