@@ -19,6 +19,7 @@ if(BUILD_TESTING)
   sph_exit_code_test(unknown_option 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --bogus)
   sph_exit_code_test(threads_not_a_number 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --threads two)
   sph_exit_code_test(missing_deck_file 2 run ${PROJECT_SOURCE_DIR}/cases/no_such_deck.toml)
+  sph_exit_code_test(restart_without_checkpoint 2 restart ${CMAKE_CURRENT_BINARY_DIR}/no_such_run)
   sph_exit_code_test(bad_deck_value 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.courant=-1)
   # Signals, checkpoints and restart through the command line (Debian's python3: the standard library only).
   add_test(NAME sph_interrupt_and_restart

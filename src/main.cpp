@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
       "Decks are TOML files; values are SI unless written as \"value unit\" strings."};
   app.footer(
       "Exit codes: 0 done (also --help); 1 an input/output or system error (the message says which);\n"
-      "2 bad input: a deck that cannot be run (file:line: key: what is allowed) or bad arguments;\n"
+      "2 bad input: a deck that cannot be run (file:line: key: what is allowed), bad arguments, or a\n"
+      "checkpoint that is missing, truncated or damaged;\n"
       "3 the run stopped on a non-physical state (step, particle, field; the last good state is written);\n"
       "129, 130, 143: stopped by SIGHUP, SIGINT, SIGTERM after writing a checkpoint, a snapshot and summary.json\n"
       "(a second signal stops at once); continue with sph restart DIR.");
