@@ -24,7 +24,7 @@ if(BUILD_TESTING)
 endif()
 
 if(BUILD_TESTING)
-  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp)
+  add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp tests/test_guards.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_driver WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

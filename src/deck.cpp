@@ -4,7 +4,9 @@
 #include <charconv>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -38,8 +40,15 @@ struct Source {
       path.resize(dot);
     }
   }
+  /// A --set below `path` (--set body_force.gravity.0=1 made gravity a table):
+  /// the argument as written, or "".
+  std::string override_below(const std::string& path) const {
+    const auto it = overridden.lower_bound(path + ".");
+    return it != overridden.end() && it->rfind(path + ".", 0) == 0 ? *it : std::string();
+  }
   std::string where(const std::string& path, int line) const {
     if (is_overridden(path)) return file + ": --set " + path;
+    if (const std::string below = override_below(path); !below.empty()) return file + ": --set " + below;
     if (line > 0) return file + ":" + std::to_string(line) + ": " + path;
     return file + ": " + path;
   }
@@ -75,13 +84,59 @@ const char* const kRecordHeader =
 // ---------------------------------------------------------------------------
 // Values
 
+/// 2^53: a double holds every integer up to it in size exactly, and not 2^53 + 1.
+constexpr std::int64_t kExactIntegers = std::int64_t{1} << 53;
+
+/// An integer in a number key beyond 2^53: a double does not hold every such
+/// integer (2^53 + 1 is read as 2^53), so the deck may not get what it wrote.
+[[noreturn]] void fail_inexact(const std::string& text, const std::string& path, int line, const Source& src) {
+  char held[64];
+  std::snprintf(held, sizeof held, "%.0f", std::strtod(text.c_str(), nullptr));
+  src.fail(path, line,
+           "an integer must be at most 2^53 = 9007199254740992 in size, the integers a double holds exactly (got " +
+               text + ", held as " + held + "); write " + text + ".0 if an approximate value is meant");
+}
+
+/// The whole number a string value starts with ("123 s": "123"), or "" when it
+/// starts with no number or with one that has a fraction or an exponent.
+std::string leading_integer(const std::string& text) {
+  const auto at = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0; };
+  std::size_t k = 0;
+  while (at(k) && std::isspace(at(k))) ++k;  // as strtod
+  const std::size_t start = k;
+  if (at(k) == '+' || at(k) == '-') ++k;
+  const std::size_t first = k;
+  while (at(k) && std::isdigit(at(k))) ++k;
+  if (k == first || (k < text.size() && std::string_view(".eExX").find(text[k]) != std::string_view::npos))
+    return "";  // no digits, a fraction, an exponent or hexadecimal
+  return text.substr(start, k - start);
+}
+
+/// A whole number's text (leading_integer) is larger than 2^53 in size; in
+/// digits, since strtod would round 2^53 + 1 to 2^53.
+bool beyond_2_53(const std::string& whole) {
+  std::size_t k = whole.find_first_not_of("+-");
+  if (k == std::string::npos) return false;
+  k = whole.find_first_not_of('0', k);
+  if (k == std::string::npos) return false;
+  const std::string digits = whole.substr(k), limit = std::to_string(kExactIntegers);
+  return digits.size() != limit.size() ? digits.size() > limit.size() : digits > limit;
+}
+
 double to_number(const toml::node& n, Quantity q, const std::string& path, const Source& src) {
   double v = 0.0;
-  if (n.is_number()) {
+  if (const auto* i = n.as_integer()) {
+    const std::int64_t x = i->get();
+    if (x > kExactIntegers || x < -kExactIntegers) fail_inexact(std::to_string(x), path, line_of(&n), src);
+    v = static_cast<double>(x);
+  } else if (n.is_number()) {
     v = n.value<double>().value();
   } else if (n.is_string()) {
+    // "9007199254740993 s", or an integer --set could not take as TOML (beyond 64 bits)
+    const std::string& text = n.as_string()->get();
+    if (const std::string whole = leading_integer(text); beyond_2_53(whole)) fail_inexact(whole, path, line_of(&n), src);
     try {
-      v = parse_with_unit(n.as_string()->get(), q);
+      v = parse_with_unit(text, q);
     } catch (const std::invalid_argument& e) {
       src.fail(path, line_of(&n), e.what());
     }
@@ -102,13 +157,24 @@ const toml::array& array_of(const toml::node& n, std::size_t size, const std::st
   return *a;
 }
 
+/// " in [-2^63, 2^63 - 1] (got ...)" for a whole number --set could not read
+/// as a TOML integer (it holds 64 bits), else "".
+std::string beyond_64_bits(const toml::node& n) {
+  const auto* s = n.as_string();
+  if (!s) return "";
+  const std::string& text = s->get();
+  const std::size_t digits = !text.empty() && (text[0] == '-' || text[0] == '+') ? 1 : 0;
+  if (text.size() == digits || text.find_first_not_of("0123456789", digits) != std::string::npos) return "";
+  return " in [-9223372036854775808, 9223372036854775807], what a 64-bit integer holds (got " + text + ")";
+}
+
 /// A node as the key's type says, in SI: the type and unit checks.
 DeckValue read_value(const toml::node& n, const KeySpec& k, const std::string& path, int dim, const Source& src) {
   const int line = line_of(&n);
   switch (k.type) {
     case KeyType::number: return to_number(n, k.quantity, path, src);
     case KeyType::integer:
-      if (!n.is_integer()) src.fail(path, line, "must be an integer");
+      if (!n.is_integer()) src.fail(path, line, "must be an integer" + beyond_64_bits(n));
       return static_cast<long>(n.as_integer()->get());
     case KeyType::boolean:
       if (!n.is_boolean()) src.fail(path, line, "must be true or false");
@@ -126,7 +192,7 @@ DeckValue read_value(const toml::node& n, const KeySpec& k, const std::string& p
     case KeyType::integers: {
       std::vector<long> out;
       for (const toml::node& e : array_of(n, static_cast<std::size_t>(dim), path, src)) {
-        if (!e.is_integer()) src.fail(path, line_of(&e), "must be an array of integers");
+        if (!e.is_integer()) src.fail(path, line_of(&e), "must be an array of integers" + beyond_64_bits(e));
         out.push_back(static_cast<long>(e.as_integer()->get()));
       }
       return out;
@@ -553,14 +619,26 @@ void apply_override(toml::table& root, const std::string& text, Source& src) {
         here = table->get(part);
       }
     } else if (auto* array = here->as_array()) {
-      if (part.empty() || part.size() > 9 ||
-          !std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); }))
-        throw DeckError(src.file + ": --set " + path + ": '" + part + "' must be an index into the array");
+      // (k > 0: the root is a table) "block" for block.0.density
+      const std::string name = join(std::vector<std::string>(parts.begin(), parts.begin() + static_cast<long>(k)), ".");
+      if (!array->empty() && !array->is_array_of_tables())  // block.0.lower.0: a value array
+        throw DeckError(src.file + ": --set " + path + ": cannot set one element of " + name +
+                        "; give the whole array, as in --set " + name + "=[...]");
+      const std::string entries =
+          array->empty() ? "it has none" : "its entries are 0 .. " + std::to_string(array->size() - 1);
+      const bool digits =
+          !part.empty() && std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); });
+      if (!digits)
+        throw DeckError(src.file + ": --set " + path + ": '" + part + "' is not an index into " + name + " (" +
+                        entries + "); write the entry's number, as in --set " + name + ".0.key=value");
+      // more than 9 digits is past the end of any deck's array (and past what stoul takes)
+      if (part.size() > 9 || std::stoul(part) >= array->size())
+        throw DeckError(src.file + ": --set " + path + ": index " + part + " is past the end of " + name + " (" +
+                        entries + "); give the number of an entry the deck has");
       const std::size_t index = std::stoul(part);
-      if (index >= array->size())
-        throw DeckError(src.file + ": --set " + path + ": index " + part + " is past the end (the deck has " +
-                        std::to_string(array->size()) + ")");
-      if (last) throw DeckError(src.file + ": --set " + path + ": cannot replace a whole array entry");
+      if (last)
+        throw DeckError(src.file + ": --set " + path + ": cannot replace a whole " + name +
+                        " entry; set its keys one at a time, as in --set " + path + ".key=value");
       here = array->get(index);
     } else {
       throw DeckError(src.file + ": --set " + path + ": '" + parts[k - 1] + "' is not a table");
@@ -679,11 +757,21 @@ Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>
     for (std::size_t k = 0; k < tables.size(); ++k) {
       const Entry e = TableReader(tables[k], s, k, deck, src).read();
       binder_of(s.name)(e, deck);
-      for (const EntryItem& it : e.items)
-        deck.resolved.push_back({e.section, e.array, e.index, it.spec->key, it.value, it.spec->quantity, it.origin});
+      for (const EntryItem& it : e.items) {
+        const std::string path = e.path + "." + it.spec->key;
+        const int line = src.is_overridden(path) ? 0 : it.line;
+        deck.resolved.push_back({e.section, e.array, e.index, it.spec->key, it.value, it.spec->quantity, it.origin,
+                                 src.where(path, line), line});
+      }
     }
   }
   return deck;
+}
+
+const ResolvedKey* find_resolved(const Deck& deck, const std::string& path) {
+  for (const ResolvedKey& r : deck.resolved)
+    if (r.path() == path) return &r;
+  return nullptr;
 }
 
 std::string resolved_toml(const Deck& deck) {

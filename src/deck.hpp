@@ -90,6 +90,11 @@ struct ResolvedKey {
   DeckValue value;        ///< SI
   Quantity quantity = Quantity::dimensionless;
   std::string origin;     ///< "default", "deck line N", "--set" or "derived: <rule>"
+  /// Where this load took it from, as DeckError messages begin: "deck.toml:12: block.1.lower",
+  /// "deck.toml: --set block.1.lower", "deck.toml: block.1.lower" (a default); and its line in
+  /// the file (0: --set, default or derived). For checks made after loading (src/setup_checks.hpp).
+  std::string location;
+  int line = 0;
 
   /// "numerics.courant", "block.1.density" (as messages and --set name it).
   std::string path() const;
@@ -139,6 +144,9 @@ std::string describe_deck_keys();
 /// Parse, apply `overrides` ("section.key=value", "block.1.density=2.0") and
 /// validate. Throws DeckError.
 Deck load_deck(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+/// The resolved key at `path` ("block.1.lower"), or nullptr.
+const ResolvedKey* find_resolved(const Deck& deck, const std::string& path);
 
 /// The resolved record as a deck: every key of `deck.resolved`, numbers in SI
 /// with round-trip precision, each followed by "# [unit] origin". Loading it

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -343,6 +344,15 @@ double particle_ceiling() {
   return memory / kBytesPerParticle;
 }
 
+/// What a block of `particles` would need, if more than this machine's memory holds.
+std::optional<std::string> beyond_memory(double particles) {
+  const double ceiling = particle_ceiling();
+  if (particles <= ceiling) return std::nullopt;
+  return show_number(particles) + " particles, about " + show_number(particles * kBytesPerParticle / 1e9) +
+         " GB at ~" + show_number(kBytesPerParticle) + " bytes a particle, against " + show_number(ceiling) +
+         " that fit in this machine's memory";
+}
+
 std::vector<TableRule> declare_rules() {
   using Got = std::optional<std::string>;
   return {
@@ -365,11 +375,17 @@ std::vector<TableRule> declare_rules() {
        [](const Entry& e, const Deck&) -> Got {
          double particles = 1.0;  // in double: a product of longs can overflow
          for (long c : e.integers("count")) particles *= static_cast<double>(c);
-         const double ceiling = particle_ceiling();
-         if (particles <= ceiling) return std::nullopt;
-         return show_number(particles) + " particles, about " + show_number(particles * kBytesPerParticle / 1e9) +
-                " GB at ~" + show_number(kBytesPerParticle) + " bytes a particle, against " + show_number(ceiling) +
-                " that fit in this machine's memory";
+         return beyond_memory(particles);
+       }},
+      {"block", "shape", "rings", "arc_spacing", "wide enough for this machine's memory to hold the rings (with ring_spacing and the radii)",
+       [](const Entry& e, const Deck&) -> Got {
+         // at most one particle per arc_spacing of each ring, and at least one a ring (in double:
+         // the counts of setup.hpp would overflow a long first)
+         const double inner = e.number("inner_radius"), outer = e.number("outer_radius");
+         const double rings = (outer - inner) / e.number("ring_spacing");
+         const double pi = 3.14159265358979323846;
+         return beyond_memory(rings + pi * (outer * outer - inner * inner) /
+                                          (e.number("ring_spacing") * e.number("arc_spacing")));
        }},
       {"boundary", "type", "periodic", "upper", "> lower",
        [](const Entry& e, const Deck&) -> Got {
@@ -567,7 +583,14 @@ const std::vector<long>& Entry::integers(std::string_view key) const { return ge
 
 void Entry::assign(std::string_view key, double& out) const { assign_as<double>(*this, key, out); }
 void Entry::assign(std::string_view key, long& out) const { assign_as<long>(*this, key, out); }
-void Entry::assign(std::string_view key, int& out) const { assign_as<long>(*this, key, out); }
+void Entry::assign(std::string_view key, int& out) const {
+  if (!has(key)) return;
+  const long v = integer(key);  // the declared range must keep an int key's values within an int
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw std::logic_error("deck binding: " + path + "." + std::string(key) + " = " + std::to_string(v) +
+                           " does not fit an int: its declaration needs a range");
+  out = static_cast<int>(v);
+}
 void Entry::assign(std::string_view key, bool& out) const { assign_as<bool>(*this, key, out); }
 void Entry::assign(std::string_view key, std::string& out) const { assign_as<std::string>(*this, key, out); }
 void Entry::assign(std::string_view key, std::filesystem::path& out) const {

@@ -507,8 +507,8 @@ TEST_CASE("deck: a missing file is not reported as invalid TOML at line 0", "[de
 
 TEST_CASE("deck: --set array indices must be whole numbers, dimension must not wrap", "[deck]") {
   const fs::path sod = SPH_SOURCE_DIR "/cases/sod.toml";
-  CHECK_THROWS_WITH(load_deck(sod, {"block.1x.density=7"}), Catch::Contains("must be an index"));
-  CHECK_THROWS_WITH(load_deck(sod, {"block.-1.density=7"}), Catch::Contains("must be an index"));
+  CHECK_THROWS_WITH(load_deck(sod, {"block.1x.density=7"}), Catch::Contains("is not an index"));
+  CHECK_THROWS_WITH(load_deck(sod, {"block.-1.density=7"}), Catch::Contains("is not an index"));
   CHECK_THROWS_WITH(load_deck(sod, {"case.dimension=4294967297"}), Catch::Contains("case.dimension"));
 }
 
