@@ -19,6 +19,9 @@ if(BUILD_TESTING)
   sph_exit_code_test(threads_not_a_number 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --threads two)
   sph_exit_code_test(missing_deck_file 2 run ${PROJECT_SOURCE_DIR}/cases/no_such_deck.toml)
   sph_exit_code_test(bad_deck_value 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.courant=-1)
+  sph_exit_code_test(particles_outside_wall 2 run ${PROJECT_SOURCE_DIR}/cases/jet.toml --set boundary.0.normal=[0,-1]
+                     --no-output --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_outside)
+  sph_exit_code_test(inexact_integer 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.end_time=9007199254740993)
   sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
                      --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
 endif()

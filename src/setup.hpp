@@ -9,6 +9,7 @@
 #include "physics/choice.hpp"
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
+#include "src/setup_checks.hpp"
 
 namespace sph::driver {
 
@@ -54,16 +55,24 @@ double block_density(const Deck& deck, const BlockSpec& b, const typename physic
 
 }  // namespace detail
 
+template <int Dim>
+physics::Boundaries<Dim> boundaries_from_deck(const Deck& deck);
+
 /// Lay every block. Lattice: x_a = lower_a + R(rotation) (i_a + 1/2) cell_a, mass =
 /// density(x) * prod_a cell_a (per unit depth in 2D, per unit area in 1D).
 /// Rings: radii inner + (k + 1/2) dr, n_k = round(2 pi r_k / arc) particles
 /// each (at least 1), mass = density * 2 pi r_k dr / n_k.
+/// A deck whose particles cannot be run as laid (outside a boundary, two at one
+/// place, a density or mass that is not finite and > 0) is refused with a
+/// DeckError (src/setup_checks.hpp).
 template <int Dim>
 physics::Particles<Dim> particles_from_deck(const Deck& deck) {
   physics::Particles<Dim> p;
   using Vec = typename physics::Particles<Dim>::Vec;
   constexpr double pi = 3.14159265358979323846;
+  std::vector<std::size_t> block_start;  // the first row of each block, then the end
   for (const BlockSpec& b : deck.blocks) {
+    block_start.push_back(p.size());
     Vec velocity;
     for (int a = 0; a < Dim; ++a) velocity[a] = b.velocity[a];
     const auto mat = static_cast<std::int64_t>(b.material);
@@ -103,6 +112,8 @@ physics::Particles<Dim> particles_from_deck(const Deck& deck) {
       p.push_back(x, velocity, rho, b.specific_internal_energy, b.smoothing_length, rho * cell, mat);
     }
   }
+  block_start.push_back(p.size());
+  check_initial_particles<Dim>(deck, p, block_start, boundaries_from_deck<Dim>(deck));
   if (deck.perturbation.kind == "rayleigh_taylor") {
     if constexpr (Dim == 2) {
       // Buruchenko (2002) §1.2: div u = 0 for U0 = V0.
