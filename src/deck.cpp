@@ -1,8 +1,8 @@
 #include "src/deck.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -134,7 +134,8 @@ double to_number(const toml::node& n, Quantity q, const std::string& path, const
   } else if (n.is_string()) {
     // "9007199254740993 s", or an integer --set could not take as TOML (beyond 64 bits)
     const std::string& text = n.as_string()->get();
-    if (const std::string whole = leading_integer(text); beyond_2_53(whole)) fail_inexact(whole, path, line_of(&n), src);
+    if (const std::string whole = leading_integer(text); beyond_2_53(whole))
+      fail_inexact(whole, path, line_of(&n), src);
     try {
       v = parse_with_unit(text, q);
     } catch (const std::invalid_argument& e) {
@@ -624,10 +625,10 @@ void apply_override(toml::table& root, const std::string& text, Source& src) {
       if (!array->empty() && !array->is_array_of_tables())  // block.0.lower.0: a value array
         throw DeckError(src.file + ": --set " + path + ": cannot set one element of " + name +
                         "; give the whole array, as in --set " + name + "=[...]");
-      const std::string entries =
-          array->empty() ? "it has none" : "its entries are 0 .. " + std::to_string(array->size() - 1);
-      const bool digits =
-          !part.empty() && std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); });
+      const std::string entries = array->empty() ? "it has none"
+                                                 : "its entries are 0 .. " + std::to_string(array->size() - 1);
+      const bool digits = !part.empty() &&
+                          std::all_of(part.begin(), part.end(), [](unsigned char ch) { return std::isdigit(ch); });
       if (!digits)
         throw DeckError(src.file + ": --set " + path + ": '" + part + "' is not an index into " + name + " (" +
                         entries + "); write the entry's number, as in --set " + name + ".0.key=value");

@@ -348,8 +348,8 @@ double particle_ceiling() {
 std::optional<std::string> beyond_memory(double particles) {
   const double ceiling = particle_ceiling();
   if (particles <= ceiling) return std::nullopt;
-  return show_number(particles) + " particles, about " + show_number(particles * kBytesPerParticle / 1e9) +
-         " GB at ~" + show_number(kBytesPerParticle) + " bytes a particle, against " + show_number(ceiling) +
+  return show_number(particles) + " particles, about " + show_number(particles * kBytesPerParticle / 1e9) + " GB at ~" +
+         show_number(kBytesPerParticle) + " bytes a particle, against " + show_number(ceiling) +
          " that fit in this machine's memory";
 }
 
@@ -377,7 +377,8 @@ std::vector<TableRule> declare_rules() {
          for (long c : e.integers("count")) particles *= static_cast<double>(c);
          return beyond_memory(particles);
        }},
-      {"block", "shape", "rings", "arc_spacing", "wide enough for this machine's memory to hold the rings (with ring_spacing and the radii)",
+      {"block", "shape", "rings", "arc_spacing",
+       "wide enough for this machine's memory to hold the rings (with ring_spacing and the radii)",
        [](const Entry& e, const Deck&) -> Got {
          // at most one particle per arc_spacing of each ring, and at least one a ring (in double:
          // the counts of setup.hpp would overflow a long first)

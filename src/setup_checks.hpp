@@ -92,10 +92,8 @@ std::string boundary_name(const Deck& deck, std::size_t k) {
   if (s.type == physics::Periodic::choice.name)
     what = "the periodic range " + show_number(s.lower) + " .. " + show_number(s.upper) + " m of axis " +
            std::to_string(s.axis);
-  else if (!s.normal.empty())
-    what = "the wall through " + vec(s.point) + " m with normal " + vec(s.normal);
-  else
-    what = "the " + s.type + " of radius " + show_number(s.radius) + " m about " + vec(s.centre) + " m";
+  else if (!s.normal.empty()) what = "the wall through " + vec(s.point) + " m with normal " + vec(s.normal);
+  else what = "the " + s.type + " of radius " + show_number(s.radius) + " m about " + vec(s.centre) + " m";
   return path + entry_note(deck, path, "type") + ", " + what;
 }
 
@@ -124,11 +122,11 @@ void check_particle_state(const Deck& deck, const physics::Particles<Dim>& p,
                         " kg: exp overflows or underflows across the block); lower the gravity or the block's height, "
                         "or put reference_point inside the block");
       if (!rho_ok)
-        throw DeckError(key_location(deck, path + ".density") + ": the density is " + show_number(p.rho[i]) +
-                        " at " + at + "; give a finite density > 0");
-      const std::string size_key = spec.shape == "rings" ? "arc_spacing"
+        throw DeckError(key_location(deck, path + ".density") + ": the density is " + show_number(p.rho[i]) + " at " +
+                        at + "; give a finite density > 0");
+      const std::string size_key = spec.shape == "rings"                 ? "arc_spacing"
                                    : find_resolved(deck, path + ".size") ? "size"
-                                                                          : "spacing";
+                                                                         : "spacing";
       throw DeckError(key_location(deck, path + "." + size_key) + ": the particle mass (density x cell " +
                       (spec.shape == "rings" ? "area" : "volume") + ") is " + show_number(p.m[i]) + " at " + at +
                       " (the product overflows or underflows a double); choose a spacing and density whose product "
@@ -244,8 +242,8 @@ void check_coincident(const Deck& deck, const physics::Particles<Dim>& p, const 
                   (wrapped ? " (laid at " + show_position(p.x[first_i]) + " and " + show_position(p.x[first_j]) +
                                  ", one place on the periodic axes)"
                            : "") +
-                  " (" + std::to_string(pairs) +
-                  (pairs == 1 ? " pair" : " pairs") + " of particles closer than " + show_number(cell) +
+                  " (" + std::to_string(pairs) + (pairs == 1 ? " pair" : " pairs") + " of particles closer than " +
+                  show_number(cell) +
                   " m); two particles at one place are twice the mass "
                   "there, and no force parts them: move or shrink the blocks so they do not overlap");
 }

@@ -133,7 +133,8 @@ TEST_CASE("guards: --set paths that name no entry are refused naming the --set a
     const char* says;
   };
   for (const Case& c : std::vector<Case>{
-           {"block.99999999999999999999.density=1", "index 99999999999999999999 is past the end of block (its entries are 0 .. 0)"},
+           {"block.99999999999999999999.density=1",
+            "index 99999999999999999999 is past the end of block (its entries are 0 .. 0)"},
            {"block.4294967296.x=1", "index 4294967296 is past the end of block"},
            {"block.18446744073709551616.density=1", "past the end of block"},
            {"block.1.density=1", "index 1 is past the end of block (its entries are 0 .. 0)"},
@@ -152,8 +153,7 @@ TEST_CASE("guards: --set paths that name no entry are refused naming the --set a
   }
   // a --set that makes a table below a key names the --set argument, not a line of the file
   CHECK_THAT(load_refusal(deck, {"body_force.gravity.0=1"}), Catch::StartsWith(at + "body_force.gravity.0: "));
-  CHECK_THAT(load_refusal(deck, {"perturbation.0.kind=x"}),
-             Catch::StartsWith(at + "perturbation.0.kind: unknown key"));
+  CHECK_THAT(load_refusal(deck, {"perturbation.0.kind=x"}), Catch::StartsWith(at + "perturbation.0.kind: unknown key"));
 }
 
 // ---------------------------------------------------------------------------
@@ -214,9 +214,10 @@ TEST_CASE("guards: particles outside a wall, a periodic range or a circular wall
 
   SECTION("below the floor wall: the block by its --set, a particle, the wall by its line") {
     const std::string msg = setup_refusal(deck, {"block.0.lower=[0, -0.5]"});
-    CHECK_THAT(msg, Catch::StartsWith(deck.string() + ": --set block.0.lower: 50 of the 100 particles of block.0 lie "
-                                                      "outside boundary.0 (line " + wall_line +
-                                      "), the wall through (0, 0) m with normal (0, 1)"));
+    CHECK_THAT(msg, Catch::StartsWith(deck.string() +
+                                      ": --set block.0.lower: 50 of the 100 particles of block.0 lie "
+                                      "outside boundary.0 (line " +
+                                      wall_line + "), the wall through (0, 0) m with normal (0, 1)"));
     CHECK_THAT(msg, Catch::Contains("the farthest, at (0.05, -0.45) m, by 0.45 m"));
     CHECK_THAT(msg, Catch::Contains("move the block or the boundary"));
   }
@@ -224,22 +225,25 @@ TEST_CASE("guards: particles outside a wall, a periodic range or a circular wall
     std::string text = kBox;
     text.replace(text.find("lower = [0.0, 0.0]"), 18, "lower = [0.0, -0.1]");
     const fs::path low = test::write_deck("guards_outside", "low.toml", text);
-    CHECK_THAT(setup_refusal(low), Catch::StartsWith(low.string() + ":" + std::to_string(line_with(text, "lower = [0.0, -0.1]")) +
-                                                     ": block.0.lower: 10 of the 100 particles of block.0 lie outside "
-                                                     "boundary.0"));
+    CHECK_THAT(setup_refusal(low),
+               Catch::StartsWith(low.string() + ":" + std::to_string(line_with(text, "lower = [0.0, -0.1]")) +
+                                 ": block.0.lower: 10 of the 100 particles of block.0 lie outside "
+                                 "boundary.0"));
   }
   SECTION("beyond the periodic range") {
-    CHECK_THAT(setup_refusal(deck, {"block.0.lower=[0.5, 0]"}),
-               Catch::Contains("--set block.0.lower: 50 of the 100 particles of block.0 lie outside boundary.1 (line " +
-                               periodic_line + "), the periodic range 0 .. 1 m of axis 0; the farthest, at (1.45, 0.05) m") &&
-                   Catch::Contains("wrap them round the period"));
+    CHECK_THAT(
+        setup_refusal(deck, {"block.0.lower=[0.5, 0]"}),
+        Catch::Contains("--set block.0.lower: 50 of the 100 particles of block.0 lie outside boundary.1 (line " +
+                        periodic_line + "), the periodic range 0 .. 1 m of axis 0; the farthest, at (1.45, 0.05) m") &&
+            Catch::Contains("wrap them round the period"));
     CHECK_THAT(setup_refusal(deck, {"block.0.lower=[-0.5, 0]"}), Catch::Contains("outside boundary.1"));
   }
   SECTION("outside the circular wall") {
     const fs::path explosion = SPH_SOURCE_DIR "/cases/explosion.toml";
     const std::string msg = setup_refusal(explosion, {"boundary.0.radius=0.5"});
     CHECK_THAT(msg, Catch::StartsWith(explosion.string() + ":"));
-    CHECK_THAT(msg, Catch::Contains(": block.1.centre: 11779 of the 15550 particles of block.1 lie outside boundary.0"));
+    CHECK_THAT(msg,
+               Catch::Contains(": block.1.centre: 11779 of the 15550 particles of block.1 lie outside boundary.0"));
     CHECK_THAT(msg, Catch::Contains("the circle_wall of radius 0.5 m about (0, 0) m"));
     CHECK_THAT(setup_refusal(explosion, {"block.1.outer_radius=1.2"}), Catch::Contains("outside boundary.0"));
   }
@@ -254,8 +258,9 @@ TEST_CASE("guards: particles outside a wall, a periodic range or a circular wall
 TEST_CASE("guards: coincident particles are refused, naming both blocks and the place", "[deck][guards]") {
   SECTION("overlapping blocks") {
     const std::string msg = setup_refusal(kSod, {"block.1.lower=[0.4]"});
-    CHECK_THAT(msg, Catch::StartsWith(kSod.string() + ": --set block.1.lower: a particle of block.1 lies at (0.40125) m, "
-                                                      "where one of block.0 (line "));
+    CHECK_THAT(msg,
+               Catch::StartsWith(kSod.string() + ": --set block.1.lower: a particle of block.1 lies at (0.40125) m, "
+                                                 "where one of block.0 (line "));
     CHECK_THAT(msg, Catch::Contains("(40 pairs of particles closer than"));
     CHECK_THAT(msg, Catch::Contains("move or shrink the blocks so they do not overlap"));
   }
@@ -270,11 +275,11 @@ density = 1.0
 )";
     const fs::path both = test::write_deck("guards_coincident", "both.toml", text);
     const int second = line_with(text, "lower = [0.5, 0.5]");
-    CHECK_THAT(setup_refusal(both), Catch::StartsWith(both.string() + ":" + std::to_string(second) +
-                                                      ": block.1.lower: a particle of block.1 lies at (0.55, 0.55) m, "
-                                                      "where one of block.0 (line " +
-                                                      std::to_string(line_with(text, "lower = [0.0, 0.0]")) +
-                                                      ") lies (2 pairs"));
+    CHECK_THAT(setup_refusal(both),
+               Catch::StartsWith(both.string() + ":" + std::to_string(second) +
+                                 ": block.1.lower: a particle of block.1 lies at (0.55, 0.55) m, "
+                                 "where one of block.0 (line " +
+                                 std::to_string(line_with(text, "lower = [0.0, 0.0]")) + ") lies (2 pairs"));
   }
   SECTION("one place up to rounding: 0 + 5.5 x 0.1 and 0.5 + 0.5 x 0.1") {
     std::string text = kBox + R"(
@@ -304,13 +309,16 @@ density = 1.0
 TEST_CASE("guards: a density or mass the set-up cannot make finite and > 0 is refused", "[deck][guards]") {
   const fs::path rt = SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml";
   // exp(g.(x - x_ref)/c^2) overflowed to an infinite density (exit 3 at step 0) or underflowed to a zero mass
-  CHECK_THAT(setup_refusal(rt, {"body_force.gravity=[0, -1e5]"}),
-             Catch::Contains(": block.1.hydrostatic: the hydrostatic density block.1.density exp(g.(x - reference_point)/c^2) is inf"));
+  CHECK_THAT(
+      setup_refusal(rt, {"body_force.gravity=[0, -1e5]"}),
+      Catch::Contains(
+          ": block.1.hydrostatic: the hydrostatic density block.1.density exp(g.(x - reference_point)/c^2) is inf"));
   CHECK_THAT(setup_refusal(rt, {"body_force.gravity=[0, -1e6]"}), Catch::Contains(": block.0.hydrostatic: "));
   // a cell volume below the smallest double: zero mass
   const fs::path deck = test::write_deck("guards_state", "box.toml", kBox);
-  CHECK_THAT(setup_refusal(deck, {"block.0.spacing=1e-200"}),
-             Catch::StartsWith(deck.string() + ": --set block.0.spacing: the particle mass (density x cell volume) is 0"));
+  CHECK_THAT(
+      setup_refusal(deck, {"block.0.spacing=1e-200"}),
+      Catch::StartsWith(deck.string() + ": --set block.0.spacing: the particle mass (density x cell volume) is 0"));
   // and the reader's ranges: density > 0, specific internal energy >= 0
   CHECK_THAT(load_refusal(deck, {"block.0.density=0"}), Catch::Contains("--set block.0.density: must be > 0 (got 0)"));
   CHECK_THAT(load_refusal(deck, {"block.0.density=-1"}), Catch::Contains("--set block.0.density: must be > 0"));
@@ -349,6 +357,7 @@ TEST_CASE("guards: the cost of the particle checks, Cu/Al deck and 10^6 particle
                   << 1e3 * checks << " ms");
   };
   time(driver::load_deck(SPH_SOURCE_DIR "/cases/cu_al_impact.toml"));
-  time(driver::load_deck(SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml", {"block.0.count=[500, 1000]", "block.0.spacing=0.002",
-                                                                         "block.1.count=[500, 1000]", "block.1.spacing=0.002"}));
+  time(driver::load_deck(
+      SPH_SOURCE_DIR "/cases/rayleigh_taylor.toml",
+      {"block.0.count=[500, 1000]", "block.0.spacing=0.002", "block.1.count=[500, 1000]", "block.1.spacing=0.002"}));
 }
