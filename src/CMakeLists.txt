@@ -28,13 +28,16 @@ if(BUILD_TESTING)
   set_tests_properties(sph_interrupt_and_restart PROPERTIES TIMEOUT 600)
   sph_exit_code_test(output_folder_below_a_file 1 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --quiet
                      --out ${PROJECT_SOURCE_DIR}/cases/sod.toml/out)
+  sph_exit_code_test(particles_outside_wall 2 run ${PROJECT_SOURCE_DIR}/cases/jet.toml --set boundary.0.normal=[0,-1]
+                     --no-output --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_outside)
+  sph_exit_code_test(inexact_integer 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.end_time=9007199254740993)
   sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
                      --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
 endif()
 
 if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
-                 tests/test_checkpoint.cpp tests/test_output_faults.cpp)
+                 tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # test_output_faults.cpp runs the sph binary in a child process (a file-size limit, unwritable folders).
