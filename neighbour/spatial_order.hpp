@@ -53,10 +53,9 @@ void spatial_order(const double* x, std::size_t n, double cell, std::vector<std:
     }
     keyed[i] = {morton_key<Dim>(c), i};
   }
-  // on all threads where the library can (parallel_sort.hpp). The (key,
-  // index) pairs are distinct (the indices are), so there are no ties: the
-  // sorted order is the same for either sort and any thread count, and equal
-  // keys keep their index order.
+  // on all threads (parallel_sort.hpp). The (key, index) pairs are distinct
+  // (the indices are), so there are no ties: the sorted order is the same on
+  // any thread count, and equal keys keep their index order.
   parallel_sort(keyed.begin(), keyed.end());
   order.resize(n);
   for (std::size_t k = 0; k < n; ++k) order[k] = keyed[k].second;

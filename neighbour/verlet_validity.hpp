@@ -269,9 +269,9 @@ void VerletValidity<Dim>::assign_groups(std::size_t n, double radius) {
   } else {
     // sparse: the occupied keys sorted, and the table (if any) from them
     group_key_ = keys_;
-    // on all threads where the library can (parallel_sort.hpp). Equal keys
-    // are equal integers, indistinguishable, and unique() keeps one of each:
-    // the same result for either sort and any thread count.
+    // on all threads (parallel_sort.hpp). Equal keys are equal integers,
+    // indistinguishable, and unique() keeps one of each: the same result on
+    // any thread count.
     parallel_sort(group_key_.begin(), group_key_.end());
     group_key_.erase(std::unique(group_key_.begin(), group_key_.end()), group_key_.end());
     cell_group_.clear();

@@ -4,11 +4,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <random>
 #include <set>
 #include <utility>
+#include <vector>
+
+#include <omp.h>
 
 #include "neighbour/brute_force.hpp"
+#include "neighbour/parallel_sort.hpp"
 #include "neighbour/spatial_order.hpp"
 #include "neighbour/verlet_list.hpp"
 
@@ -268,4 +274,36 @@ TEST_CASE("Morton order is a permutation that keeps neighbours close and does no
   std::vector<std::size_t> again;
   spatial_order<2>(y.data(), n, 0.02, again, scratch);
   for (std::size_t k = 0; k < n; ++k) REQUIRE(again[k] == k);
+}
+
+TEST_CASE("parallel_sort gives std::sort's sequence on any thread count", "[neighbour][order]") {
+  const int threads_before = omp_get_max_threads();
+  std::mt19937_64 rng(5);
+  // lengths around the chunk and merge edges: short (std::sort), one chunk
+  // per thread, uneven chunks, odd run counts (3, 5, 7 threads)
+  for (const std::size_t n : {0ul, 1ul, 4095ul, 8192ul, 8193ul, 20011ul, 100003ul}) {
+    // distinct (key, index) pairs as spatial_order sorts, and plain keys with
+    // many repeats as the grouped rule sorts (equal ints are indistinguishable)
+    std::vector<std::pair<std::uint64_t, std::size_t>> keyed(n);
+    std::vector<std::uint64_t> repeats(n);
+    for (std::size_t i = 0; i < n; ++i) keyed[i] = {rng() % (n / 3 + 1), i}, repeats[i] = rng() % 97;
+    auto keyed_sorted = keyed;
+    auto repeats_sorted = repeats;
+    std::sort(keyed_sorted.begin(), keyed_sorted.end());
+    std::sort(repeats_sorted.begin(), repeats_sorted.end());
+    for (const int threads : {1, 2, 3, 4, 5, 7, 8}) {
+      omp_set_num_threads(threads);
+      auto k = keyed;
+      auto r = repeats;
+      parallel_sort(k.begin(), k.end());
+      parallel_sort(r.begin(), r.end());
+      INFO("n = " << n << ", threads = " << threads);
+      REQUIRE(k == keyed_sorted);
+      REQUIRE(r == repeats_sorted);
+      // and descending, by a comparison
+      parallel_sort(r.begin(), r.end(), std::greater<>{});
+      REQUIRE(std::equal(r.begin(), r.end(), repeats_sorted.rbegin()));
+    }
+  }
+  omp_set_num_threads(threads_before);
 }
