@@ -8,6 +8,7 @@
 // that it should name), and so is a crash, a sanitizer report, a leak or a
 // hang. The deck is only read: no particles are built.
 //   build-asan/bin/fuzz_deck CORPUS_DIR cases/ fuzz/seeds/ -dict=fuzz/deck.dict
+// SPH_FUZZ_VERBOSE=1 build-asan/bin/fuzz_deck FILE... prints each input's outcome.
 // (README.md, "Testing").
 #include <unistd.h>
 
@@ -67,10 +68,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::perror(file.c_str());
     std::abort();
   }
+  static const bool verbose = std::getenv("SPH_FUZZ_VERBOSE") != nullptr;  // say what became of each input
   try {
     (void)sph::driver::load_deck(file, overrides);
-  } catch (const sph::driver::DeckError&) {
+    if (verbose) std::fprintf(stderr, "fuzz_deck: accepted\n");
+  } catch (const sph::driver::DeckError& e) {
     // the expected outcome of bad input
+    if (verbose) std::fprintf(stderr, "fuzz_deck: DeckError: %s\n", e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz_deck: load_deck let a %s escape (not a DeckError): %s\n", typeid(e).name(), e.what());
     std::abort();
