@@ -89,12 +89,14 @@ sanitizer_env() {
 # The deck reader under libFuzzer for a bounded time (fuzz/fuzz_deck.cpp): the
 # shipped decks and fuzz/seeds/ as the corpus; a crash, a leak, a sanitizer
 # report, an escaped non-DeckError exception or an input slower than
-# -timeout fails the step (the input is left in build-asan/fuzz/).
+# -timeout fails the step (the input is left in build-asan/fuzz/). A deck
+# reads in milliseconds; 30 s, not less: a fuzz run niced on a loaded machine
+# once stalled 14 s in ASan's allocator on an input that reads in 68 ms.
 fuzz_seconds=${SPH_FUZZ_SECONDS:-120}
 run_fuzz() {
   local dir=build-asan/fuzz
   mkdir -p "$dir/corpus"  # (kept: a later run goes on from it; CI's clone starts empty)
-  (cd "$dir" && ../bin/fuzz_deck -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 -timeout=10 -max_len=16384 \
+  (cd "$dir" && ../bin/fuzz_deck -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 -timeout=30 -max_len=16384 \
      -dict=../../fuzz/deck.dict -print_final_stats=1 corpus ../../cases ../../fuzz/seeds)
 }
 # build-tsan: ThreadSanitizer, clang with LLVM's OpenMP runtime (libgomp's
