@@ -77,8 +77,13 @@ const char* const kRecordHeader =
 
 double to_number(const toml::node& n, Quantity q, const std::string& path, const Source& src) {
   double v = 0.0;
-  if (n.is_number()) {
-    v = n.value<double>().value();
+  if (const auto* i = n.as_integer()) {
+    // (not value<double>(): it is empty for an integer a double cannot hold
+    // exactly, past 2^53, and .value() threw bad_optional_access; found by
+    // fuzz/fuzz_deck.cpp. Such an integer is read as its nearest double.)
+    v = static_cast<double>(i->get());
+  } else if (const auto* f = n.as_floating_point()) {
+    v = f->get();
   } else if (n.is_string()) {
     try {
       v = parse_with_unit(n.as_string()->get(), q);

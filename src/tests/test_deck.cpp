@@ -1069,3 +1069,12 @@ TEST_CASE("deck: resolved_json gives value, unit and origin per key path", "[dec
   CHECK_THAT(text, Catch::Contains(R"("block.0.count":{"value":[96,30],"unit":"-","origin":"deck line )"));
   CHECK_THAT(text, Catch::Contains(R"("output.enabled":{"value":)"));
 }
+
+TEST_CASE("deck: an integer past 2^53 is a number like any other (fuzz_deck found a bad_optional_access)",
+          "[deck]") {
+  // 2^53 + 1 has no double: toml++'s value<double>() was empty and its
+  // .value() threw std::bad_optional_access, not a DeckError
+  CHECK_THROWS_AS(load_deck(kSodDeck, {"numerics.courant=9007199254740993"}), DeckError);
+  CHECK_THROWS_WITH(load_deck(kSodDeck, {"numerics.courant=9007199254740993"}), Catch::Contains("must be in"));
+  CHECK(load_deck(kSodDeck, {"viscosity.alpha=9007199254740993"}).viscosity.alpha == 9007199254740992.0);
+}
