@@ -126,11 +126,14 @@ bool beyond_2_53(const std::string& whole) {
 double to_number(const toml::node& n, Quantity q, const std::string& path, const Source& src) {
   double v = 0.0;
   if (const auto* i = n.as_integer()) {
+    // (never value<double>(): it is empty for an integer a double cannot hold
+    // exactly, past 2^53, and .value() threw bad_optional_access; found by
+    // fuzz/fuzz_deck.cpp. Such an integer is refused instead.)
     const std::int64_t x = i->get();
     if (x > kExactIntegers || x < -kExactIntegers) fail_inexact(std::to_string(x), path, line_of(&n), src);
     v = static_cast<double>(x);
-  } else if (n.is_number()) {
-    v = n.value<double>().value();
+  } else if (const auto* f = n.as_floating_point()) {
+    v = f->get();
   } else if (n.is_string()) {
     // "9007199254740993 s", or an integer --set could not take as TOML (beyond 64 bits)
     const std::string& text = n.as_string()->get();
