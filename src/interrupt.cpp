@@ -1,5 +1,6 @@
 #include "src/interrupt.hpp"
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 
@@ -8,22 +9,26 @@ namespace sph::driver {
 namespace {
 
 constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
-volatile std::sig_atomic_t g_requested = 0;
+// An atomic, not a volatile sig_atomic_t: the signal may be handled on an
+// OpenMP worker thread while the main thread reads the flag (lock-free, so
+// async-signal-safe; ThreadSanitizer sees the synchronisation).
+std::atomic<int> g_requested{0};
+static_assert(std::atomic<int>::is_always_lock_free, "a flag a signal handler may set");
 struct sigaction g_previous[3];
 
 extern "C" void on_stop_signal(int signal) {
-  if (g_requested != 0) {  // the second: stop now, with the signal's default action
+  if (g_requested.load() != 0) {  // the second: stop now, with the signal's default action
     std::signal(signal, SIG_DFL);
     std::raise(signal);
     return;
   }
-  g_requested = signal;
+  g_requested.store(signal);
 }
 
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
-  g_requested = 0;
+  g_requested.store(0);
   struct sigaction action {};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
@@ -35,7 +40,7 @@ InterruptGuard::~InterruptGuard() {
   for (int k = 0; k < 3; ++k) sigaction(kSignals[k], &g_previous[k], nullptr);
 }
 
-int InterruptGuard::requested() { return g_requested; }
+int InterruptGuard::requested() { return g_requested.load(); }
 
 const char* signal_name(int signal) {
   switch (signal) {
