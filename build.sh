@@ -114,7 +114,13 @@ sanitize() {
   (sanitizer_env && ctest --test-dir build-asan --output-on-failure -j2 --no-tests=error -E '_NOT_BUILT-')
   (sanitizer_env && run_fuzz)
   build_tsan
-  (sanitizer_env && ctest --test-dir build-tsan --output-on-failure -j2 --no-tests=error -E '_NOT_BUILT-')
+  # Not in this tree: the full-disk test (src/tests/test_output_faults.cpp),
+  # which runs sph under a 32 KiB file-size limit: TSan's own runtime then dies
+  # of SIGBUS at start-up, before any project code (seen in a clean-clone
+  # run); the test is single-threaded output code and runs in the release and
+  # ASan trees.
+  (sanitizer_env && ctest --test-dir build-tsan --output-on-failure -j2 --no-tests=error \
+     -E '_NOT_BUILT-|a disk that fills after the first snapshot')
 }
 
 case "${1:-}" in
