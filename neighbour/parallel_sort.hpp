@@ -41,10 +41,8 @@ std::size_t merge_split(ItA a, std::size_t na, ItB b, std::size_t nb, std::size_
   while (lo < hi) {
     const std::size_t i = lo + (hi - lo) / 2, j = k - i;
     // a[i] <= b[j - 1] would come before b[j - 1]: more of a
-    if (!comp(b[j - 1], a[i]))
-      lo = i + 1;
-    else
-      hi = i;
+    if (!comp(b[j - 1], a[i])) lo = i + 1;
+    else hi = i;
   }
   return lo;
 }
@@ -57,8 +55,8 @@ void merge_piece(Src src, Dst dst, std::size_t a0, std::size_t a1, std::size_t b
   const auto a = src + a0, b = src + a1;
   const std::size_t na = a1 - a0, nb = b1 - a1;
   const std::size_t i0 = merge_split(a, na, b, nb, k0, comp), i1 = merge_split(a, na, b, nb, k1, comp);
-  std::merge(std::make_move_iterator(a + i0), std::make_move_iterator(a + i1),
-             std::make_move_iterator(b + (k0 - i0)), std::make_move_iterator(b + (k1 - i1)), dst + (a0 + k0), comp);
+  std::merge(std::make_move_iterator(a + i0), std::make_move_iterator(a + i1), std::make_move_iterator(b + (k0 - i0)),
+             std::make_move_iterator(b + (k1 - i1)), dst + (a0 + k0), comp);
 }
 
 }  // namespace detail
@@ -94,14 +92,11 @@ void parallel_sort(RandomIt first, RandomIt last, Compare comp) {
 #pragma omp for schedule(static)
       for (std::ptrdiff_t task = 0; task < tasks; ++task) {
         const std::size_t m = static_cast<std::size_t>(task / pieces), p = static_cast<std::size_t>(task % pieces);
-        const std::size_t a0 = bound(2 * width * m), a1 = bound(2 * width * m + width),
-                          b1 = bound(2 * width * (m + 1));
+        const std::size_t a0 = bound(2 * width * m), a1 = bound(2 * width * m + width), b1 = bound(2 * width * (m + 1));
         const std::size_t len = b1 - a0, k0 = len * p / chunks, k1 = len * (p + 1) / chunks;
         // (a run without a partner, a1 == b1, is moved across the same way)
-        if (in_buf)
-          detail::merge_piece(buf, first, a0, a1, b1, k0, k1, comp);
-        else
-          detail::merge_piece(first, buf, a0, a1, b1, k0, k1, comp);
+        if (in_buf) detail::merge_piece(buf, first, a0, a1, b1, k0, k1, comp);
+        else detail::merge_piece(first, buf, a0, a1, b1, k0, k1, comp);
       }  // (implied barrier: the level is whole before the next reads it)
       in_buf = !in_buf;
     }

@@ -195,7 +195,8 @@ std::vector<KeySpec> declare_keys() {
           .doc("spall cut-off P_min < 0 (minus the spall strength): a particle whose pressure falls below it "
                "fails and carries no tension from then on (physics/spall.hpp)"),
       key("material", "energy_floor", T::number, Q::specific_energy)
-          .optional("none: below 0 stops the run (exit 3) with the last good state written, for an ideal gas (e from 0)")
+          .optional(
+              "none: below 0 stops the run (exit 3) with the last good state written, for an ideal gas (e from 0)")
           .range(at_least(0))
           .doc("floor of the specific internal energy: a value below it after a step is raised to it (adds "
                "energy; summary.json counts the values raised)"),

@@ -17,8 +17,8 @@ int report(const std::string& what, const sph::driver::RunReport& r) {
   using namespace sph::driver;
   if (r.interrupted_by) {
     std::cerr << "sph: interrupted by " << signal_name(r.interrupted_by) << " at step " << r.steps << ", t = " << r.time
-              << " s; checkpoint " << r.checkpoint.string() << "; continue with: sph restart "
-              << r.directory.string() << "\n";
+              << " s; checkpoint " << r.checkpoint.string() << "; continue with: sph restart " << r.directory.string()
+              << "\n";
     return 128 + r.interrupted_by;
   }
   const long cycles = r.steps - r.first_step;
@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
 
   std::string restart_from;
   auto* restart = app.add_subcommand(
-      "restart", "continue a run from its newest checkpoint in DIR (or from a checkpoint FILE), appending to its "
-                 ".pvd series; bitwise the run it would have been");
+      "restart",
+      "continue a run from its newest checkpoint in DIR (or from a checkpoint FILE), appending to its "
+      ".pvd series; bitwise the run it would have been");
   restart->add_option("from", restart_from, "run folder or checkpoint file")->required();
   restart->add_option("--threads,-t", options.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::PositiveNumber);

@@ -61,7 +61,7 @@ class OutputSchedule {
     while (next_extra_ < extra_.size() && extra_[next_extra_] <= reached) ++next_extra_;
   }
 
- /// Where the schedule stands (a checkpoint keeps it): the next multiple of
+  /// Where the schedule stands (a checkpoint keeps it): the next multiple of
   /// the interval, and how many of the extra times have passed.
   double next_output() const { return next_output_; }
   std::size_t next_extra() const { return next_extra_; }

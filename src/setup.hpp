@@ -142,9 +142,8 @@ physics::Boundaries<Dim> boundaries_from_deck(const Deck& deck) {
       continue;
     }
     const physics::WallParameters<Dim> wall{vec(b.point), vec(b.normal), vec(b.centre), b.radius};
-    physics::dispatch_registered<typename physics::Boundaries<Dim>::Wall>(b.type, [&](auto* tag) {
-      boundaries.walls.push_back(std::remove_pointer_t<decltype(tag)>::make(wall));
-    });
+    physics::dispatch_registered<typename physics::Boundaries<Dim>::Wall>(
+        b.type, [&](auto* tag) { boundaries.walls.push_back(std::remove_pointer_t<decltype(tag)>::make(wall)); });
   }
   boundaries.gravity = vec(deck.gravity);
   return boundaries;

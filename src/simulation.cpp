@@ -71,7 +71,6 @@ std::string show_time(double t) {
 
 }  // namespace
 
-
 template <int Dim>
 Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck)) {
   settings_.courant = deck.courant;
@@ -234,8 +233,12 @@ void Simulation<Dim>::save_state(output::CheckpointRecords& c) const {
   c.put_i64("boundaries/wall_reflections", static_cast<std::int64_t>(wall_reflections_));
   c.put_i64("state/floored_values", static_cast<std::int64_t>(floored_));
   // persist() only reads through the writer
-  std::visit([&](auto& rule) { RuleWriter w{c}; rule.persist(w); },
-             const_cast<physics::SmoothingLengthRule&>(smoothing_rule_));
+  std::visit(
+      [&](auto& rule) {
+        RuleWriter w{c};
+        rule.persist(w);
+      },
+      const_cast<physics::SmoothingLengthRule&>(smoothing_rule_));
 }
 
 template <int Dim>
@@ -275,7 +278,8 @@ void Simulation<Dim>::restore_state(const output::CheckpointRecords& c) {
   for (std::size_t k = 0; k < ghosts; ++k) {
     const std::int64_t* f = &flat[5 * k];
     if (f[0] < 0 || static_cast<std::size_t>(f[0]) >= size - ghosts)
-      throw output::CheckpointError(c.origin() + ": an image of particle " + std::to_string(f[0]) + ", which is not there");
+      throw output::CheckpointError(c.origin() + ": an image of particle " + std::to_string(f[0]) +
+                                    ", which is not there");
     images[k].source = static_cast<std::uint32_t>(f[0]);
     for (int a = 0; a < 3; ++a) images[k].shift[a] = static_cast<std::int8_t>(f[1 + a]);
     images[k].wall = static_cast<std::int16_t>(f[4]);
@@ -283,7 +287,12 @@ void Simulation<Dim>::restore_state(const output::CheckpointRecords& c) {
   boundaries_.restore_images(std::move(images));
   wall_reflections_ = static_cast<std::size_t>(c.i64("boundaries/wall_reflections"));
   floored_ = static_cast<std::size_t>(c.i64("state/floored_values"));
-  std::visit([&](auto& rule) { RuleReader r{c}; rule.persist(r); }, smoothing_rule_);
+  std::visit(
+      [&](auto& rule) {
+        RuleReader r{c};
+        rule.persist(r);
+      },
+      smoothing_rule_);
   check_state();
 }
 
@@ -299,7 +308,8 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   const std::string& stem = plan_.stem;
   // A killed run's temporaries and an earlier run's snapshots of this stem would mislead: removed, and said
   // (a restart keeps the series it continues).
-  for (const std::string& line : output::prepare_directory(dir, stem, snapshots && !options.resume).report()) std::cout << line << "\n";
+  for (const std::string& line : output::prepare_directory(dir, stem, snapshots && !options.resume).report())
+    std::cout << line << "\n";
   // The run as resolved (every key, its unit and origin): `sph run DIR/resolved.toml` repeats it.
   // A restart keeps the one its run began with.
   if (!options.resume) output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);

@@ -13,6 +13,8 @@
 
 #include "neighbour/spatial_order.hpp"
 #include "neighbour/verlet_list.hpp"
+#include "output/checkpoint_file.hpp"
+#include "output/summary_json.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/boundaries.hpp"
 #include "physics/density.hpp"
@@ -22,8 +24,6 @@
 #include "physics/smoothing_length.hpp"
 #include "physics/state_update.hpp"
 #include "physics/viscosity.hpp"
-#include "output/checkpoint_file.hpp"
-#include "output/summary_json.hpp"
 #include "src/deck.hpp"
 
 namespace sph::driver {
@@ -157,9 +157,9 @@ class Simulation {
   std::vector<physics::SpallCutoff> spall_;
   std::vector<physics::StateFloor> floor_;  ///< per material; applied only when any is set
   bool floors_ = false;
-  std::vector<char> energy_from_zero_;      ///< per material: e < 0 is not physical (its EOS)
+  std::vector<char> energy_from_zero_;  ///< per material: e < 0 is not physical (its EOS)
   bool check_energy_ = false;
-  std::size_t floored_ = 0;                 ///< values raised to a floor, so far
+  std::size_t floored_ = 0;  ///< values raised to a floor, so far
   neighbour::VerletList<Dim> neighbours_;
   std::unique_ptr<physics::RateEvaluator<Dim>> rates_;  ///< eqs. (3)-(5) and the summation density
   double support_ = 0.0;                                ///< the kernel's support in units of h

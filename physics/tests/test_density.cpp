@@ -47,7 +47,6 @@ physics::Particles<Dim> lattice(unsigned seed, int side, double jitter, bool var
   return p;
 }
 
-
 /// rho_i = m_i W(0, h_i) + sum_{j != i} m_j W_ij over all particles.
 template <class Case, int Dim = Case::dim>
 std::vector<double> double_loop(const physics::Particles<Dim>& p) {

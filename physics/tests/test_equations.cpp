@@ -90,7 +90,6 @@ struct InterfaceTerms {  // Hu & Adams: m_i dv_i/dt = -sum (V_i^2 + V_j^2) P_ij 
   }
 };
 
-
 /// The rates of every particle from all its partners, one side at a time,
 /// with the viscosity of the paper's eqs. (6)-(8) written out by hand
 /// (paper_viscosity.hpp), not the production functor.
