@@ -41,6 +41,7 @@ RunReport run_deck(const Deck& deck, const RunOptions& options) {
 RunReport restart_run(const std::filesystem::path& from, RunOptions options) {
   namespace fs = std::filesystem;
   fs::path file = from;
+  std::string older;  // for a damaged newest checkpoint of a folder: the one before it
   std::error_code ec;
   if (fs::is_directory(from, ec)) {
     const std::vector<fs::path> found = checkpoints_in(from);
@@ -49,16 +50,13 @@ RunReport restart_run(const std::filesystem::path& from, RunOptions options) {
                                     ": no checkpoint here (a run writes one with --checkpoint-every N, and always "
                                     "when a signal or a non-physical state stops it)");
     file = found.back();
-    // a damaged newest checkpoint: say which older one there is
-    try {
-      options.resume = std::make_shared<output::CheckpointRecords>(output::read_checkpoint(file));
-    } catch (const output::CheckpointError& e) {
-      std::string older = found.size() > 1 ? "; the one before it: sph restart " + found[found.size() - 2].string()
-                                           : "; there is no older checkpoint";
-      throw output::CheckpointError(e.what() + older);
-    }
-  } else {
+    older = found.size() > 1 ? "; the one before it: sph restart " + found[found.size() - 2].string()
+                             : "; there is no older checkpoint";
+  }
+  try {
     options.resume = std::make_shared<output::CheckpointRecords>(output::read_checkpoint(file));
+  } catch (const output::CheckpointError& e) {
+    throw output::CheckpointError(e.what() + older);
   }
   const output::CheckpointRecords& c = *options.resume;
   const Deck deck = load_deck_text(c.text("deck/file"), c.text("deck/resolved"));

@@ -42,7 +42,7 @@ output::JsonObject totals_json(const physics::Totals<Dim>& t) {
 
 /// A column of the particle table as checkpoint values: its kind and the
 /// number of 64-bit values per particle.
-template <int Dim, class T>
+template <class T>
 constexpr std::pair<output::CheckpointRecords::Kind, std::uint32_t> column_layout() {
   using Kind = output::CheckpointRecords::Kind;
   // (Eigen's fixed-size vectors are their Dim doubles, but not formally trivially copyable)
@@ -218,7 +218,7 @@ void Simulation<Dim>::save_state(output::CheckpointRecords& c) const {
   c.put_i64("particles/ghosts", static_cast<std::int64_t>(p_.ghosts));
   p_.for_each_field([&](const physics::FieldInfo& info, const auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    const auto [kind, components] = column_layout<Dim, T>();
+    const auto [kind, components] = column_layout<T>();
     c.put(std::string("field/") + info.name, kind, components, field.size(), field.data());
   });
   // The list is a function of the positions it was built at and its radius.
@@ -257,7 +257,7 @@ void Simulation<Dim>::restore_state(const output::CheckpointRecords& c) {
   p_.ghosts = ghosts;
   p_.for_each_field([&](const physics::FieldInfo& info, auto& field) {
     using T = typename std::decay_t<decltype(field)>::value_type;
-    const auto [kind, components] = column_layout<Dim, T>();
+    const auto [kind, components] = column_layout<T>();
     c.get_into(std::string("field/") + info.name, kind, components, size, field.data());
   });
   time_ = c.f64("state/time");

@@ -101,7 +101,7 @@ TEST_CASE("a restore refuses a checkpoint that does not fit the deck", "[checkpo
   driver::Simulation<2> sim(cu_al);
   output::CheckpointRecords saved;
   sim.save_state(saved);
-  SECTION("another particle count") {
+  SECTION("another dimension") {
     const driver::Deck sod = deck("sod.toml");
     driver::Simulation<1> other(sod);
     output::CheckpointRecords one_d;
