@@ -7,11 +7,12 @@ add_library(sph_output STATIC
   pvd_series.cpp
   summary_json.cpp
   checkpoint_file.cpp
-  point_table.cpp)
+  point_table.cpp
+  digest.cpp)
 target_include_directories(sph_output PUBLIC ${PROJECT_SOURCE_DIR})
 # CommonMisc (vtkErrorCode) is a dependency of IOXML, imported with it.
 set(SPH_OUTPUT_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML)
-target_link_libraries(sph_output PUBLIC ${SPH_OUTPUT_VTK})
+target_link_libraries(sph_output PUBLIC ${SPH_OUTPUT_VTK} PRIVATE VTK::vtksys)
 vtk_module_autoinit(TARGETS sph_output MODULES ${SPH_OUTPUT_VTK})
 
 if(BUILD_TESTING)

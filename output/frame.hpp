@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph::output {
@@ -48,6 +49,10 @@ struct Frame {
   const double* positions = nullptr;  // n * dim values
   std::vector<RealField> real_fields;
   std::vector<IntField> int_fields;
+  // Text records of the whole snapshot (name, value): written as one-value
+  // string arrays of the field data (the run's provenance), beside TimeValue
+  // and CYCLE.
+  std::vector<std::pair<std::string, std::string>> text_fields;
 };
 
 }  // namespace sph::output

@@ -14,6 +14,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -59,6 +60,10 @@ void validate(const Frame& f) {
     if (f.n > 0 && i.data == nullptr)
       throw std::invalid_argument("write_vtu: field '" + i.name + "' has null data");
   }
+  std::set<std::string> records{"TimeValue", "CYCLE"};
+  for (const auto& [name, value] : f.text_fields)
+    if (name.empty() || !records.insert(name).second)
+      throw std::invalid_argument("write_vtu: field-data record '" + name + "' is empty or used twice");
 }
 
 // Copy n tuples of `have` interleaved values into a 3-component array,
@@ -127,6 +132,12 @@ vtkSmartPointer<vtkUnstructuredGrid> build_grid(const Frame& f) {
   cycle->SetValue(0, static_cast<int>(f.step));
   grid->GetFieldData()->AddArray(time);
   grid->GetFieldData()->AddArray(cycle);
+  for (const auto& [name, value] : f.text_fields) {
+    vtkNew<vtkStringArray> record;
+    record->SetName(name.c_str());
+    record->InsertNextValue(value);
+    grid->GetFieldData()->AddArray(record);
+  }
   return grid;
 }
 

@@ -1,8 +1,20 @@
 # src/: the driver (deck, units, set-up, run loop, CLI). Ties the layers together.
 # muParser (Debian's libmuparser-dev): the expressions of a deck's initial fields (initial_fields.cpp).
 find_package(muparser REQUIRED)
+# The build's provenance (src/build_info.hpp): regenerated at every build, rewritten only when a value changed.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" sph_build_type_upper)
+set(sph_build_info_cpp ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_custom_target(sph_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/build_info.cpp.in
+          -DOUTPUT=${sph_build_info_cpp} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${sph_build_type_upper}}"
+          "-DOPTIONS=SPH_AVX512=${SPH_AVX512} SPH_NATIVE=${SPH_NATIVE} SPH_SANITIZE=${SPH_SANITIZE}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${sph_build_info_cpp}
+  COMMENT "build_info.cpp: git describe of the source tree")
 add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp initial_fields.cpp simulation.cpp run.cpp
-            checkpoints.cpp interrupt.cpp)
+            checkpoints.cpp interrupt.cpp progress.cpp provenance.cpp ${sph_build_info_cpp})
+add_dependencies(sph_driver sph_build_info)
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
                       PRIVATE muparser::muparser)
@@ -40,7 +52,8 @@ endif()
 
 if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
-                 tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp tests/test_initial_fields.cpp)
+                 tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp tests/test_initial_fields.cpp
+                 tests/test_progress.cpp tests/test_provenance.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # test_output_faults.cpp runs the sph binary in a child process (a file-size limit, unwritable folders).

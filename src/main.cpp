@@ -59,8 +59,11 @@ int main(int argc, char** argv) {
       ->take_all();
   run->add_option("--max-steps", max_steps, "stop after N cycles")->check(CLI::PositiveNumber);
   run->add_flag("--no-output", options.no_output, "write no snapshots (summary.json is still written)");
-  run->add_flag("--quiet,-q", options.quiet, "no progress lines");
-  run->add_option("--progress", options.progress_every, "cycles between progress lines (default 100)");
+  run->add_flag("--quiet,-q", options.quiet, "no progress line");
+  run->add_option("--progress", options.progress_every,
+                  "a plain progress line every N cycles (default: a live line on a terminal, redrawn 4 times a "
+                  "second; else a line every 5 s)")
+      ->check(CLI::PositiveNumber);
   run->add_option("--checkpoint-every", options.checkpoint_every,
                   "write DIR/<deck>_stepN.checkpoint every N cycles and at the end (the two newest are kept)")
       ->check(CLI::PositiveNumber);
@@ -77,8 +80,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   restart->add_option("--checkpoint-every", options.checkpoint_every, "as for run")->check(CLI::PositiveNumber);
   restart->add_flag("--no-output", options.no_output, "write no snapshots");
-  restart->add_flag("--quiet,-q", options.quiet, "no progress lines");
-  restart->add_option("--progress", options.progress_every, "cycles between progress lines (default 100)");
+  restart->add_flag("--quiet,-q", options.quiet, "no progress line");
+  restart->add_option("--progress", options.progress_every, "as for run")->check(CLI::PositiveNumber);
 
   auto* keys = app.add_subcommand(
       "keys", "list every deck key: unit, default (or derived rule), range or allowed choices (with their "

@@ -1,6 +1,7 @@
 #include "src/simulation.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,8 @@
 #include "src/checkpoints.hpp"
 #include "src/interrupt.hpp"
 #include "src/output_schedule.hpp"
+#include "src/progress.hpp"
+#include "src/provenance.hpp"
 #include "src/setup.hpp"
 #include "src/snapshot.hpp"
 
@@ -377,6 +380,9 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   // The run as resolved (every key, its unit and origin): `sph run DIR/resolved.toml` repeats it.
   // A restart keeps the one its run began with.
   if (!options.resume) output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
+  // Where the results come from: in every snapshot, checkpoint and summary.json.
+  const Provenance provenance =
+      run_provenance(plan_.deck_file, plan_.resolved_toml, rates_->vectorised(), omp_get_max_threads());
   std::optional<output::PvdSeries> series;
   OutputSchedule schedule(plan_.end_time, plan_.output_interval, plan_.output_times);
   result.start = physics::totals(p_);
@@ -386,6 +392,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
     save_state(c);
     c.put_text("deck/resolved", plan_.resolved_toml);
     c.put_text("deck/file", plan_.deck_file);
+    for (const auto& [name, value] : provenance.items) c.put_text("provenance/" + name, value);
     c.put_f64("schedule/next_output", schedule.next_output());
     c.put_i64("schedule/next_extra", static_cast<std::int64_t>(schedule.next_extra()));
     std::vector<double> times;
@@ -432,7 +439,9 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
     // the series' names in full, however long the deck's name
     const std::string index = std::to_string(result.snapshots.size());
     const std::string name = stem + "_" + std::string(index.size() < 6 ? 6 - index.size() : 0, '0') + index + ".vtu";
-    output::write_vtu(dir / name, frame_of(p_, time_, step_));
+    output::Frame frame = frame_of(p_, time_, step_);
+    frame.text_fields = provenance.items;
+    output::write_vtu(dir / name, frame);
     series->add(time_, name);
     result.snapshots.push_back(dir / name);
     shares_.output += omp_get_wtime() - t0;
@@ -467,6 +476,12 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   save_run(good);
   const InterruptGuard interrupt;
   result.first_step = step_;
+  ProgressSettings progress_settings;
+  progress_settings.quiet = options.quiet;
+  progress_settings.every_cycles = options.progress_every;
+  progress_settings.terminal = options.progress_live.value_or(isatty(STDOUT_FILENO) == 1);
+  ProgressLine progress(std::cout, progress_settings, plan_.end_time, max_steps, step_, time_, p_.real());
+  double last_dt = 0.0;
   try {
     if (snapshots && !options.resume) write_snapshot();
     while (!schedule.finished(time_) && step_ < max_steps) {
@@ -474,9 +489,8 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
       const double dt = cycle(true);
       if (options.checkpoint_every > 0 && step_ % options.checkpoint_every == 0) write_checkpoint();
       if (step_ % kGoodStateEvery == 0) save_run(good);  // (each record replaced)
-      if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
-        std::cout << "step " << step_ << "  t = " << time_ << "  dt = " << dt << "  pairs "
-                  << neighbours_.pairs().pairs() << "\n" << std::flush;
+      progress.cycle(step_, time_, dt);
+      last_dt = dt;
     }
     if (!result.interrupted_by) result.interrupted_by = InterruptGuard::requested();
   } catch (const RunError& e) {
@@ -493,6 +507,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
     }
     result.failure = RunError(std::string(e.what()) + "." + kept);
   }
+  progress.finish(step_, time_, last_dt);
   // Every way a run ends leaves its last state as a snapshot; a checkpoint
   // when asked for, and always after a signal or a non-physical state.
   if (snapshots && (series->entries().empty() || series->entries().back().first < time_)) write_snapshot();
@@ -543,6 +558,15 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   summary.set("start", totals_json(result.start));
   summary.set("end", totals_json(result.end));
   summary.set("checkpoint", result.checkpoint.empty() ? std::string() : result.checkpoint.filename().string());
+  summary.set("provenance", provenance.json());
+  // a restart: the provenance of the process that wrote the checkpoint it continued, beside this one's
+  if (options.resume && options.resume->has("provenance/code_version")) {
+    Provenance writer;
+    for (const auto& item : provenance.items)
+      if (options.resume->has("provenance/" + item.first))
+        writer.items.emplace_back(item.first, options.resume->text("provenance/" + item.first));
+    summary.set("provenance_of_checkpoint", writer.json());
+  }
   summary.set("resolved", plan_.resolved);
   output::write_json_atomically(dir / "summary.json", summary);
   return result;

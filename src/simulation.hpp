@@ -34,8 +34,10 @@ struct RunOptions {
   std::optional<long> max_steps;            ///< overrides numerics.max_steps
   std::optional<std::filesystem::path> out; ///< overrides output.directory
   bool no_output = false;                   ///< no snapshots (summary.json still written)
-  bool quiet = false;
-  long progress_every = 100;                ///< cycles between progress lines
+  bool quiet = false;                       ///< no progress lines (src/progress.hpp)
+  long progress_every = 0;                  ///< > 0: a plain progress line every N cycles (0: by wall time)
+  /// Draw the progress as one live line (default: when stdout is a terminal).
+  std::optional<bool> progress_live;
   /// Write a checkpoint every N cycles and at the end of the run (0: only
   /// when a signal stops the run or a non-physical state does).
   long checkpoint_every = 0;

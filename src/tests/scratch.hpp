@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -37,6 +38,21 @@ inline std::filesystem::path scratch(const std::string& name) {
   auto& made = scratch_folders().made;
   if (std::find(made.begin(), made.end(), dir) == made.end()) made.push_back(dir);
   return dir;
+}
+
+/// A file's bytes.
+inline std::string file_bytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// A .vtu snapshot's state: its bytes from `<Piece` on (points, point arrays).
+/// The field data before it also holds the run's provenance (deck file, start
+/// time, threads: src/provenance.hpp), which two runs of one state differ in.
+inline std::string snapshot_state(const std::filesystem::path& vtu) {
+  const std::string bytes = file_bytes(vtu);
+  const auto piece = bytes.find("<Piece");
+  return piece == std::string::npos ? std::string() : bytes.substr(piece);
 }
 
 /// Write `text` as deck `file` in scratch folder `name`; returns its path.

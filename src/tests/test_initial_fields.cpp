@@ -288,7 +288,8 @@ TEST_CASE("initial fields: the resolved record of expressions, constants and a f
     const fs::path twin = second / ("resolved" + name.substr(name.rfind('_')));
     INFO(name);
     REQUIRE(fs::exists(twin));
-    CHECK(bytes_of(entry.path()) == bytes_of(twin));
+    CHECK(!test::snapshot_state(twin).empty());
+    CHECK(test::snapshot_state(entry.path()) == test::snapshot_state(twin));
     ++compared;
   }
   CHECK(compared >= 2);

@@ -56,6 +56,14 @@ def series(d, stem):
     return out
 
 
+def state(vtu):
+    """A snapshot's points and point arrays: its bytes from <Piece on (the field data
+    before it holds the provenance: start time, threads)."""
+    data = vtu.read_bytes()
+    at = data.find(b"<Piece")
+    return data[at:] if at >= 0 else b""
+
+
 def start_and_signal(d, sigs, after_step):
     """Run Cu/Al on 2 threads; once it prints `step after_step`, send sigs."""
     p = subprocess.Popen([sph, "run", str(cases / "cu_al_impact.toml"), "--threads", "2", "--out", str(d),
@@ -113,7 +121,7 @@ check(len(a) >= 2, "the straight run wrote snapshots")
 for t, f in a.items():
     check(t in b, f"the restarted series has t = {t!r}")
     if t in b:
-        check((straight / f).read_bytes() == (split / b[t]).read_bytes(), f"snapshot at t = {t!r} bitwise equal")
+        check(state(straight / f) == state(split / b[t]) != b"", f"snapshot at t = {t!r} bitwise equal")
 sa, sb = (json.loads((x / "summary.json").read_text()) for x in (straight, split))
 check(sa["end"] == sb["end"], f"end totals equal: {sa['end']} vs {sb['end']}")
 check(sorted(p.name for p in split.glob("*.checkpoint")) == ["sod_step0000000080.checkpoint",

@@ -306,7 +306,8 @@ TEST_CASE("every run writes DIR/resolved.toml, and running it repeats the run bi
     const fs::path twin = second / ("resolved" + name.substr(name.rfind('_')));
     INFO(name);
     REQUIRE(fs::exists(twin));
-    CHECK(text_of(entry.path()) == text_of(twin));
+    CHECK(!test::snapshot_state(twin).empty());
+    CHECK(test::snapshot_state(entry.path()) == test::snapshot_state(twin));
     ++compared;
   }
   CHECK(compared >= 2);
