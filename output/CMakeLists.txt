@@ -8,7 +8,8 @@ add_library(sph_output STATIC
   summary_json.cpp
   checkpoint_file.cpp
   point_table.cpp
-  digest.cpp)
+  digest.cpp
+  paraview_view.cpp)
 target_include_directories(sph_output PUBLIC ${PROJECT_SOURCE_DIR})
 # CommonMisc (vtkErrorCode) is a dependency of IOXML, imported with it.
 set(SPH_OUTPUT_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML)

@@ -41,6 +41,11 @@ if(BUILD_TESTING)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_interrupt.py $<TARGET_FILE:sph>
                    ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/interrupt_runs)
   set_tests_properties(sph_interrupt_and_restart PROPERTIES TIMEOUT 600)
+  # DIR/view.py under a stand-in for ParaView's paraview.simple (src/tests/test_view.py says why)
+  add_test(NAME sph_paraview_view
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_view.py $<TARGET_FILE:sph>
+                   ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/view_runs)
+  set_tests_properties(sph_paraview_view PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" TIMEOUT 300)
   sph_exit_code_test(output_folder_below_a_file 1 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --quiet
                      --out ${PROJECT_SOURCE_DIR}/cases/sod.toml/out)
   sph_exit_code_test(particles_outside_wall 2 run ${PROJECT_SOURCE_DIR}/cases/jet.toml --set boundary.0.normal=[0,-1]

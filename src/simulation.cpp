@@ -15,6 +15,7 @@
 
 #include "output/atomic_file.hpp"
 #include "output/output_directory.hpp"
+#include "output/paraview_view.hpp"
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
@@ -95,6 +96,7 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
   plan_.stem = deck.file.stem().string();
   plan_.deck_file = deck.file.string();
   plan_.title = deck.title;
+  for (const MaterialSpec& m : deck.materials) plan_.material_names.push_back(m.name);
   plan_.resolved_toml = resolved_toml(deck);
   plan_.resolved = resolved_json(deck);
   for (const MaterialSpec& m : deck.materials) {
@@ -364,6 +366,24 @@ void Simulation<Dim>::restore_state(const output::CheckpointRecords& c) {
 }
 
 template <int Dim>
+output::ParaViewView Simulation<Dim>::paraview_view(const std::filesystem::path& dir) const {
+  output::ParaViewView v;
+  v.series = plan_.stem + ".pvd";
+  v.folder = std::filesystem::absolute(dir);
+  v.title = plan_.title.empty() ? plan_.stem : plan_.title;
+  v.dim = Dim;
+  v.categories = plan_.material_names;
+  // splats of half the median particle spacing (m/rho)^(1/d): neighbours touch
+  std::vector<double> spacing(p_.real());
+  for (std::size_t i = 0; i < p_.real(); ++i) spacing[i] = std::pow(p_.m[i] / p_.rho[i], 1.0 / Dim);
+  if (!spacing.empty()) {
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    v.point_radius = 0.5 * spacing[spacing.size() / 2];
+  }
+  return v;
+}
+
+template <int Dim>
 RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   namespace fs = std::filesystem;
   RunResult<Dim> result;
@@ -433,6 +453,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   } else if (snapshots) {
     series.emplace(dir / (stem + ".pvd"));
   }
+  if (snapshots) output::write_paraview_view(dir / "view.py", paraview_view(dir));
 
   auto write_snapshot = [&] {
     const double t0 = omp_get_wtime();

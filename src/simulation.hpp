@@ -14,6 +14,7 @@
 #include "neighbour/spatial_order.hpp"
 #include "neighbour/verlet_list.hpp"
 #include "output/checkpoint_file.hpp"
+#include "output/paraview_view.hpp"
 #include "output/summary_json.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/boundaries.hpp"
@@ -97,6 +98,7 @@ struct RunPlan {
   std::vector<double> output_times;
   std::string stem;   ///< the deck file's stem: file names of the series
   std::string deck_file, title;
+  std::vector<std::string> material_names;  ///< by the particles' `material` index (DIR/view.py's legend)
   std::string resolved_toml;      ///< the resolved deck (src/deck.hpp: resolved_toml)
   output::JsonObject resolved;    ///< the same for summary.json
 };
@@ -133,6 +135,9 @@ class Simulation {
   /// Replace the state by a checkpoint's (one made for this deck); throws
   /// output::CheckpointError when the records do not fit this table.
   void restore_state(const output::CheckpointRecords& c);
+
+  /// DIR/view.py's contents for a run writing into `dir`: the series, title, material names, splat radius.
+  output::ParaViewView paraview_view(const std::filesystem::path& dir) const;
 
   physics::Particles<Dim>& particles() { return p_; }
   const physics::Particles<Dim>& particles() const { return p_; }

@@ -1,0 +1,111 @@
+"""DIR/view.py (output/paraview_view.hpp), run under a stand-in for ParaView's
+paraview.simple that records what the script asks for (ParaView itself is not
+installed here: Debian's python3-paraview conflicts with libvtk9-dev).
+
+usage: test_view.py SPH CASES_DIR WORK_DIR"""
+import shutil
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+sph, cases, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAILED:", what)
+
+
+# A stand-in for paraview.simple: every call and property set is recorded.
+FAKE = '''
+import json, os
+calls = []
+class Proxy:
+    def __init__(self, kind, **kw):
+        object.__setattr__(self, "kind", kind)
+        object.__setattr__(self, "props", dict(kw))
+        calls.append([kind, {k: repr(v) for k, v in kw.items()}])
+    def __setattr__(self, k, v):
+        self.props[k] = v
+        calls.append(["set", self.kind, k, v])
+    def __getattr__(self, k):
+        if k in self.props:
+            return self.props[k]
+        if k == "TimestepValues":
+            return [0.0, 1.0]
+        return lambda *a, **kw: calls.append([self.kind + "." + k, [repr(x) for x in a]])
+def _proxy(kind):
+    return lambda *a, **kw: Proxy(kind, **kw)
+PVDReader = _proxy("PVDReader"); Text = _proxy("Text"); AnnotateTimeFilter = _proxy("AnnotateTimeFilter")
+def GetActiveViewOrCreate(name): return Proxy("view")
+def Show(source, view): return Proxy("display:" + source.kind)
+def ColorBy(display, what): calls.append(["ColorBy", list(what)])
+def GetColorTransferFunction(name): return Proxy("lut:" + name)
+def GetScalarBar(lut, view): return Proxy("bar")
+def GetAnimationScene(): return Proxy("scene")
+def Render(view): calls.append(["Render"])
+def SaveScreenshot(name, view, **kw): calls.append(["SaveScreenshot", name])
+import atexit
+atexit.register(lambda: open(os.environ["VIEW_LOG"], "w").write(json.dumps(calls, default=repr)))
+'''
+fake = work / "fake_paraview" / "paraview"
+shutil.rmtree(work, ignore_errors=True)
+fake.mkdir(parents=True)
+(fake / "__init__.py").write_text("")
+(fake / "simple.py").write_text(FAKE)
+
+import json
+import os
+
+
+def run_view(script, *args):
+    log = work / "view_log.json"
+    env = dict(os.environ, PYTHONPATH=str(fake.parent), VIEW_LOG=str(log))
+    r = subprocess.run(["/usr/bin/python3", str(script), *args], capture_output=True, text=True, env=env)
+    check(r.returncode == 0, f"{script} runs: {r.stderr}")
+    return json.loads(log.read_text()) if log.exists() else []
+
+
+for deck, dim in (("cu_al_impact", 2), ("sod", 1)):
+    d = work / deck
+    r = subprocess.run([sph, "run", str(cases / (deck + ".toml")), "--max-steps", "5", "--quiet", "--out", str(d)],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, f"{deck}: the run: {r.stderr}")
+    check((d / "view.py").is_file(), f"{deck}: the run wrote view.py")
+    materials = [m["name"] for m in tomllib.loads((d / "resolved.toml").read_text())["material"]]
+    calls = run_view(d / "view.py", str(work / "shot.png"))
+    reader = [c for c in calls if c[0] == "PVDReader"]
+    check(len(reader) == 1 and reader[0][1]["FileName"] == repr(str(d / (deck + ".pvd"))),
+          f"{deck}: opens the series {d / (deck + '.pvd')}: {reader}")
+    check(["ColorBy", ["POINTS", "material"]] in calls, f"{deck}: coloured by material")
+    annotations = [c[3] for c in calls if c[:3] == ["set", "lut:material", "Annotations"]]
+    expected = [x for k, name in enumerate(materials) for x in (str(k), name)]
+    check(annotations == [expected], f"{deck}: the legend names the materials {expected}: {annotations}")
+    check(["set", "lut:material", "InterpretValuesAsCategories", 1] in calls, f"{deck}: a categorical map")
+    radius = [c[3] for c in calls if c[:3] == ["set", "display:PVDReader", "GaussianRadius"]]
+    spacing = {"cu_al_impact": 0.115e-3, "sod": None}[deck]
+    if spacing:
+        check(radius and abs(radius[0] - 0.5 * spacing) < 1e-9, f"{deck}: splats of half the spacing: {radius}")
+    else:
+        check(radius and radius[0] > 0, f"{deck}: a splat radius: {radius}")
+    check(["set", "view", "InteractionMode", "2D"] in calls, f"{deck}: a 2D camera for a {dim}D run")
+    check(["set", "scene", "AnimationTime", 1.0] in calls, f"{deck}: the last snapshot")
+    check(["SaveScreenshot", str(work / "shot.png")] in calls, f"{deck}: pvpython view.py PICTURE.png saves it")
+    # a moved folder: the script finds the series beside itself
+    moved = work / (deck + "_moved")
+    shutil.move(str(d), str(moved))
+    calls = run_view(moved / "view.py")
+    reader = [c for c in calls if c[0] == "PVDReader"]
+    check(reader and reader[0][1]["FileName"] == repr(str(moved / (deck + ".pvd"))), f"{deck}: moved folder: {reader}")
+    check(not [c for c in calls if c[0] == "SaveScreenshot"], f"{deck}: no picture unless asked")
+
+# --no-output: no series, so no view
+d = work / "no_output"
+subprocess.run([sph, "run", str(cases / "sod.toml"), "--max-steps", "3", "--quiet", "--no-output", "--out", str(d)])
+check(not (d / "view.py").exists(), "--no-output writes no view.py")
+
+print("test_view:", "FAILED " + str(len(failures)) if failures else "all passed")
+sys.exit(1 if failures else 0)
