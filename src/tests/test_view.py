@@ -3,6 +3,8 @@ paraview.simple that records what the script asks for (ParaView itself is not
 installed here: Debian's python3-paraview conflicts with libvtk9-dev).
 
 usage: test_view.py SPH CASES_DIR WORK_DIR"""
+import json
+import os
 import shutil
 import subprocess
 import sys
@@ -19,46 +21,9 @@ def check(ok, what):
         print("FAILED:", what)
 
 
-# A stand-in for paraview.simple: every call and property set is recorded.
-FAKE = '''
-import json, os
-calls = []
-class Proxy:
-    def __init__(self, kind, **kw):
-        object.__setattr__(self, "kind", kind)
-        object.__setattr__(self, "props", dict(kw))
-        calls.append([kind, {k: repr(v) for k, v in kw.items()}])
-    def __setattr__(self, k, v):
-        self.props[k] = v
-        calls.append(["set", self.kind, k, v])
-    def __getattr__(self, k):
-        if k in self.props:
-            return self.props[k]
-        if k == "TimestepValues":
-            return [0.0, 1.0]
-        return lambda *a, **kw: calls.append([self.kind + "." + k, [repr(x) for x in a]])
-def _proxy(kind):
-    return lambda *a, **kw: Proxy(kind, **kw)
-PVDReader = _proxy("PVDReader"); Text = _proxy("Text"); AnnotateTimeFilter = _proxy("AnnotateTimeFilter")
-def GetActiveViewOrCreate(name): return Proxy("view")
-def Show(source, view): return Proxy("display:" + source.kind)
-def ColorBy(display, what): calls.append(["ColorBy", list(what)])
-def GetColorTransferFunction(name): return Proxy("lut:" + name)
-def GetScalarBar(lut, view): return Proxy("bar")
-def GetAnimationScene(): return Proxy("scene")
-def Render(view): calls.append(["Render"])
-def SaveScreenshot(name, view, **kw): calls.append(["SaveScreenshot", name])
-import atexit
-atexit.register(lambda: open(os.environ["VIEW_LOG"], "w").write(json.dumps(calls, default=repr)))
-'''
-fake = work / "fake_paraview" / "paraview"
+fake = Path(__file__).resolve().parent / "fake_paraview" / "paraview"  # the stand-in for paraview.simple
 shutil.rmtree(work, ignore_errors=True)
-fake.mkdir(parents=True)
-(fake / "__init__.py").write_text("")
-(fake / "simple.py").write_text(FAKE)
-
-import json
-import os
+work.mkdir(parents=True)
 
 
 def run_view(script, *args):
