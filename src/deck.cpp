@@ -264,13 +264,6 @@ DeckValue read_field(const toml::node& n, const KeySpec& k, const std::string& p
   return out;
 }
 
-std::string dims_text(unsigned dims) {
-  std::string out;
-  for (int d = 1; d <= 3; ++d)
-    if ((dims >> (d - 1)) & 1u) out += (out.empty() ? "" : "/") + std::to_string(d) + "D";
-  return out;
-}
-
 /// "cubic_spline (wendland_c2, wendland_c4 are 2D/3D)": the names allowed in
 /// `dim` dimensions, and those that are not, by their dimensions.
 std::string choice_rule(const ChoiceFamily& f, int dim) {
@@ -284,7 +277,8 @@ std::string choice_rule(const ChoiceFamily& f, int dim) {
   }
   std::string why;
   for (const auto& [dims, names] : excluded)
-    why += (why.empty() ? "" : "; ") + names + (names.find(',') == std::string::npos ? " is " : " are ") + dims_text(dims);
+    why += (why.empty() ? "" : "; ") + names + (names.find(',') == std::string::npos ? " is " : " are ") +
+           dimensions_text(dims);
   if (out.empty()) return "absent in a " + std::to_string(dim) + "D deck (" + why + ")";
   return why.empty() ? out : out + " (" + why + ")";
 }
@@ -450,7 +444,9 @@ class TableReader {
                                   : read_value(*n, k, p, e_.dimension, src_);
       if (k.relative_to_deck) v = from_deck_folder(std::get<std::string>(v), p, line_of(n));
       if (auto bad = check_value(v, k, e_.dimension, deck_)) src_.fail(p, line_of(n), *bad);
-      e_.items.push_back({&k, std::move(v), src_.origin(p, *n), line_of(n)});
+      std::string given = given_with_unit(*n, k);
+      if (given == toml_text(v)) given.clear();  // only expressions: the value says it
+      e_.items.push_back({&k, std::move(v), src_.origin(p, *n), line_of(n), std::move(given)});
       return;
     }
     switch (k.fallback.kind) {
@@ -458,8 +454,27 @@ class TableReader {
       case Default::Kind::none:
       case Default::Kind::derived: return;
       case Default::Kind::value:
-      case Default::Kind::first_choice: e_.items.push_back({&k, default_value(k, p, e_.dimension, src_), "default", 0});
+      case Default::Kind::first_choice:
+        e_.items.push_back({&k, default_value(k, p, e_.dimension, src_), "default", 0, ""});
     }
+  }
+
+  /// A dimensional value as written when it has a string ("8.93 g/cm3"), for
+  /// `sph explain` beside the SI value; "" for SI numbers and text keys.
+  static std::string given_with_unit(const toml::node& n, const KeySpec& k) {
+    if (k.quantity == Quantity::dimensionless) return "";
+    const auto written = [](const toml::node& x) -> std::string {
+      if (const auto* s = x.as_string()) return toml_text(s->get());
+      if (const auto* i = x.as_integer()) return std::to_string(i->get());
+      if (const auto* f = x.as_floating_point()) return toml_text(DeckValue(f->get()));
+      return "?";
+    };
+    if (n.is_string()) return written(n);
+    const toml::array* a = n.as_array();
+    if (!a || std::none_of(a->begin(), a->end(), [](const toml::node& x) { return x.is_string(); })) return "";
+    std::string out;
+    for (const toml::node& x : *a) out += (out.empty() ? "" : ", ") + written(x);
+    return "[" + out + "]";
   }
 
   /// A path given relative to the deck's folder, made absolute.
@@ -477,7 +492,7 @@ class TableReader {
     if (!d.value && d.missing.empty()) return;  // the rule leaves the key absent
     if (!d.value) src_.fail(p, 0, "required key is missing: " + d.missing + " (" + about(k) + ")");
     if (auto bad = check_value(*d.value, k, e_.dimension, deck_)) src_.fail(p, 0, *bad + " (derived: " + k.fallback.text + ")");
-    e_.items.push_back({&k, std::move(*d.value), "derived: " + k.fallback.text, 0});
+    e_.items.push_back({&k, std::move(*d.value), "derived: " + k.fallback.text, 0, ""});
   }
 
   /// A resolved record's comments say "default" or "derived: <rule>"; keep
@@ -795,8 +810,8 @@ void read_constants(const toml::table& root, const Source& src, Deck& deck) {
     const double value = to_number(n, Quantity::dimensionless, path, src);
     deck.constants.push_back({key, value});
     const int line = src.is_overridden(path) ? 0 : line_of(&n);
-    deck.resolved.push_back(
-        {"constants", false, 0, key, value, Quantity::dimensionless, src.origin(path, n), src.where(path, line), line});
+    deck.resolved.push_back({"constants", false, 0, key, value, Quantity::dimensionless, src.origin(path, n),
+                             src.where(path, line), line, nullptr, ""});
   }
 }
 
@@ -817,6 +832,8 @@ std::string toml_number(double v) {
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }
+
+}  // namespace
 
 std::string toml_text(const DeckValue& v) {
   struct Visit {
@@ -849,8 +866,6 @@ std::string toml_text(const DeckValue& v) {
   };
   return std::visit(Visit{}, v);
 }
-
-}  // namespace
 
 std::string ResolvedKey::path() const {
   return array ? section + "." + std::to_string(index) + "." + key : section + "." + key;
@@ -914,7 +929,7 @@ Deck load_deck_text(const std::filesystem::path& file, const std::string& text,
         const std::string path = e.path + "." + it.spec->key;
         const int line = src.is_overridden(path) ? 0 : it.line;
         deck.resolved.push_back({e.section, e.array, e.index, it.spec->key, it.value, it.spec->quantity, it.origin,
-                                 src.where(path, line), line});
+                                 src.where(path, line), line, it.spec, it.given});
       }
     }
   }

@@ -104,6 +104,8 @@ using FieldComponents = std::vector<std::variant<double, std::string>>;
 using DeckValue =
     std::variant<bool, long, double, std::string, std::vector<long>, std::vector<double>, FieldComponents>;
 
+struct KeySpec;  // src/deck_schema.hpp
+
 /// One key of a loaded deck after defaults and overrides (the resolved record).
 struct ResolvedKey {
   std::string section;    ///< "numerics", "block"
@@ -118,6 +120,11 @@ struct ResolvedKey {
   /// the file (0: --set, default or derived). For checks made after loading (src/setup_checks.hpp).
   std::string location;
   int line = 0;
+  /// The key's declaration (src/deck_schema.hpp); nullptr for a [constants] entry.
+  const KeySpec* spec = nullptr;
+  /// The value as the deck or --set wrote it when that was a string with a unit
+  /// ("\"8.93 g/cm3\"", "[\"0 m/s\", \"-6 km/s\"]"), else "" (for `sph explain`).
+  std::string given;
 
   /// "numerics.courant", "block.1.density" (as messages and --set name it).
   std::string path() const;
@@ -157,8 +164,6 @@ struct Deck {
   std::vector<ResolvedKey> resolved;
 };
 
-struct KeySpec;  // src/deck_schema.hpp
-
 /// Every declared key, in the order `sph keys` lists them (src/deck_schema.hpp).
 const std::vector<KeySpec>& deck_keys();
 
@@ -183,6 +188,9 @@ const ResolvedKey* find_resolved(const Deck& deck, const std::string& path);
 /// gives the same Deck (and the same record: the origins are read back from
 /// the comments).
 std::string resolved_toml(const Deck& deck);
+
+/// A value as TOML text, numbers with round-trip precision (as resolved_toml writes it).
+std::string toml_text(const DeckValue& v);
 
 /// The resolved record as JSON: {"numerics.courant": {"value": 0.3, "unit": "-",
 /// "origin": "default"}, ...}, in order.

@@ -164,6 +164,7 @@ struct EntryItem {
   DeckValue value;
   std::string origin;  ///< "default", "deck line N", "--set", "derived: <rule>"
   int line = 0;        ///< line in the deck file (0: not in the file)
+  std::string given;   ///< as written, when that was a string with a unit (ResolvedKey::given)
 };
 
 /// The values read for one table (a table section, or one entry of an array

@@ -14,16 +14,12 @@
 
 namespace sph::driver {
 
-namespace {
-
-std::string dims_text(unsigned dims) {
+std::string dimensions_text(unsigned dims) {
   std::string out;
   for (int d = 1; d <= 3; ++d)
     if ((dims >> (d - 1)) & 1u) out += (out.empty() ? "" : "/") + std::to_string(d) + "D";
   return out;
 }
-
-}  // namespace
 
 const physics::Choice* ChoiceFamily::find(std::string_view name) const {
   for (const physics::Choice& c : entries)
@@ -51,7 +47,7 @@ std::string ChoiceFamily::describe(const std::string& indent) const {
   std::ostringstream out;
   for (const physics::Choice& c : entries) {
     out << indent << c.name;
-    if (c.dims != physics::all_dimensions) out << " (" << dims_text(c.dims) << ")";
+    if (c.dims != physics::all_dimensions) out << " (" << dimensions_text(c.dims) << ")";
     out << ": " << c.description << "\n";
   }
   return out.str();

@@ -17,6 +17,9 @@
 
 namespace sph::driver {
 
+/// The dimensions of a Choice's bit set (physics/choice.hpp): "1D/2D/3D", "2D/3D".
+std::string dimensions_text(unsigned dims);
+
 struct ChoiceFamily {
   std::string_view key;                  ///< the deck key that names a choice of this family ("numerics.kernel")
   std::vector<physics::Choice> entries;  ///< in registration order; the first is the default

@@ -63,6 +63,13 @@ const char* quantity_name(Quantity q) {
   return "?";
 }
 
+std::string unit_names(Quantity q) {
+  std::string out;
+  for (const Unit& u : units)
+    if (u.quantity == q) out += out.empty() ? u.name : std::string(", ") + u.name;
+  return out;
+}
+
 double parse_with_unit(const std::string& text, Quantity q) {
   const char* begin = text.c_str();
   char* end = nullptr;
@@ -72,12 +79,9 @@ double parse_with_unit(const std::string& text, Quantity q) {
   while (!unit.empty() && std::isspace(static_cast<unsigned char>(unit.front()))) unit.erase(0, 1);
   while (!unit.empty() && std::isspace(static_cast<unsigned char>(unit.back()))) unit.pop_back();
   if (unit.empty()) return value;  // a bare number in a string: SI
-  std::string accepted;
-  for (const Unit& u : units) {
-    if (u.quantity != q) continue;
-    if (unit == u.name) return value * u.to_si;
-    accepted += accepted.empty() ? u.name : std::string(", ") + u.name;
-  }
+  for (const Unit& u : units)
+    if (u.quantity == q && unit == u.name) return value * u.to_si;
+  const std::string accepted = unit_names(q);
   if (accepted.empty())
     throw std::invalid_argument("'" + text + "': a " + quantity_name(q) + " takes no unit");
   throw std::invalid_argument("'" + text + "': unit '" + unit + "' is not a " + quantity_name(q) +

@@ -11,6 +11,9 @@ enum class Quantity { dimensionless, length, time, velocity, density, pressure, 
 const char* si_unit(Quantity q);
 const char* quantity_name(Quantity q);
 
+/// The unit names a deck may write for `q`: "m, cm, mm, um" ("" for dimensionless).
+std::string unit_names(Quantity q);
+
 /// Parse "5.55 km/s" as a `q` in SI. Throws std::invalid_argument with a
 /// message listing the accepted units when the text or unit is wrong.
 double parse_with_unit(const std::string& text, Quantity q);
