@@ -2,13 +2,20 @@
 # muParser (Debian's libmuparser-dev): the expressions of a deck's initial fields (initial_fields.cpp).
 find_package(muparser REQUIRED)
 add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp initial_fields.cpp simulation.cpp run.cpp
-            checkpoints.cpp interrupt.cpp)
+            checkpoints.cpp interrupt.cpp deck_docs.cpp case_lookup.cpp)
+# The shipped cases' folder when neither --cases nor SPH_CASES_DIR names one (src/case_lookup.hpp).
+set_source_files_properties(case_lookup.cpp PROPERTIES COMPILE_DEFINITIONS
+                            SPH_CASES_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/cases")
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
                       PRIVATE muparser::muparser)
 
 add_executable(sph main.cpp)
 target_link_libraries(sph PRIVATE sph_driver CLI11::CLI11)
+
+# The deck reference, generated from the key declarations; a test below fails while it is stale.
+add_custom_target(docs COMMAND sph keys --markdown > ${PROJECT_SOURCE_DIR}/docs/deck-reference.md
+                  COMMENT "Writing docs/deck-reference.md (sph keys --markdown)" VERBATIM)
 
 if(BUILD_TESTING)
   # The documented exit codes of the command line (README, sph --help).
@@ -36,11 +43,33 @@ if(BUILD_TESTING)
   sph_exit_code_test(inexact_integer 2 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --set numerics.end_time=9007199254740993)
   sph_exit_code_test(completed_run 0 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --no-output --quiet
                      --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run)
+  # Shipped cases by name, sph cases, sph explain (README, "Running cases").
+  sph_exit_code_test(cases 0 cases)
+  sph_exit_code_test(cases_markdown 0 cases --markdown)
+  sph_exit_code_test(cases_missing_folder 2 cases --cases ${CMAKE_CURRENT_BINARY_DIR}/no_such_cases)
+  sph_exit_code_test(run_case_by_name 0 run sod --max-steps 3 --no-output --quiet
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/exit_code_run_by_name)
+  sph_exit_code_test(run_no_such_case 2 run no_such_case)
+  sph_exit_code_test(explain_case 0 explain sod)
+  sph_exit_code_test(explain_file 0 explain ${PROJECT_SOURCE_DIR}/cases/cu_al_impact.toml --set numerics.courant=0.2)
+  sph_exit_code_test(explain_bad_value 2 explain sod --set numerics.courant=-1)
+  sph_exit_code_test(explain_no_such_case 2 explain no_such_case)
+  sph_exit_code_test(keys_markdown 0 keys --markdown)
+  # sph cases lists every deck with its title (a broken one with its error); sph explain's origins and units.
+  add_test(NAME sph_cases_and_explain
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_cases_explain.py $<TARGET_FILE:sph>
+                   ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/cases_explain)
+  # docs/deck-reference.md is what the declarations generate (refresh: cmake --build build --target docs).
+  add_test(NAME deck_reference_is_fresh
+           COMMAND sh -c "\"$0\" keys --markdown | diff -u \"$1\" - >&2 || { echo \"$1 is out of date (the diff above: \
+what the key declarations give, +); refresh it with: cmake --build build --target docs\" >&2; exit 1; }"
+                   $<TARGET_FILE:sph> ${PROJECT_SOURCE_DIR}/docs/deck-reference.md)
 endif()
 
 if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
                  tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp tests/test_initial_fields.cpp)
+  target_sources(test_driver PRIVATE tests/test_case_lookup.cpp)  # shipped cases, sph explain, the deck reference
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # test_output_faults.cpp runs the sph binary in a child process (a file-size limit, unwritable folders).

@@ -825,40 +825,6 @@ const std::vector<TableRule>& deck_table_rules() {
 
 namespace sph::driver {
 
-std::string describe_deck_keys() {
-  std::ostringstream out;
-  out << "Deck keys, by section. Values are SI numbers or strings with a unit (\"5.55 km/s\"); a key marked\n"
-         "\"only with k = v\" belongs to the tables whose k is v. Choices list their entries (and the\n"
-         "dimensions that have them).\n";
-  out << "\n[constants]\n"
-         "      <name> = <number>: named numbers (SI) for the expressions of the field keys\n"
-         "      (block.velocity, density, specific_internal_energy, smoothing_length): a string that is not\n"
-         "      a number with a unit is a muParser expression of the particle's position, x, y, z [m]\n"
-         "      (missing components 0) and r = sqrt(x^2 + y^2 + z^2), in SI, e.g.\n"
-         "      velocity = [\"-v0*x/r\", \"-v0*y/r\"]; a name may not be x, y, z, r or a muParser built-in\n"
-         "      (sin, exp, _pi, ...)\n";
-  for (const SectionSpec& s : deck_sections()) {
-    out << "\n" << (s.array ? "[[" : "[") << s.name << (s.array ? "]]" : "]") << "\n";
-    for (const KeySpec& k : deck_keys()) {
-      if (std::string_view(k.section) != s.name) continue;
-      out << "  " << k.key;
-      if (k.quantity != Quantity::dimensionless) out << " [" << si_unit(k.quantity) << "]";
-      out << " " << k.default_text();
-      if (const std::string a = k.allowed_text(); !a.empty()) out << "; " << a;
-      if (k.variant_key) out << "; only with " << k.variant_text();
-      if (k.of_position) out << "; or an expression of the position (a string; see [constants])";
-      out << "\n      " << k.description << "\n";
-      if (k.family) out << k.family->describe("        ");
-    }
-    for (const TableRule& r : deck_table_rules()) {
-      if (std::string_view(r.section) != s.name) continue;
-      out << "    rule" << (r.variant_key ? std::string(" (") + r.variant_key + " = \"" + r.variant_value + "\")" : "")
-          << ": " << r.key << " must be " << r.text << "\n";
-    }
-  }
-  return out.str();
-}
-
 std::string show_number(double v) {
   std::ostringstream s;
   s.precision(10);

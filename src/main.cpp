@@ -1,12 +1,16 @@
 // sph: the command-line driver.
 //   sph run DECK [--threads N] [--out DIR] [--set section.key=value ...] [--max-steps N] [--no-output]
 //   sph restart DIR|FILE [--max-steps N] [--threads N] [--checkpoint-every N]
-//   sph keys     (every deck key: unit, default or derived rule, range or choices, variant, meaning)
+//   sph keys [--markdown]  (every deck key: unit, default or derived rule, range or choices, variant, meaning)
+//   sph cases [--markdown] (the shipped decks by name)    sph explain DECK [--set ...] (the resolved deck)
+// DECK is a file or a shipped case's name (src/case_lookup.hpp).
 #include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "src/case_lookup.hpp"
+#include "src/deck_docs.hpp"
 #include "src/interrupt.hpp"
 #include "src/run.hpp"
 
@@ -39,7 +43,8 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 done (also --help); 1 an input/output or system error (the message says which);\n"
       "2 bad input: a deck that cannot be run (file:line: key: what is allowed), bad arguments, or a\n"
-      "checkpoint that is missing, truncated or damaged;\n"
+      "checkpoint that is missing, truncated or damaged; a DECK neither a file nor a shipped case (sph cases,\n"
+      "which exits 2 if one of them does not load);\n"
       "3 the run stopped on a non-physical state (step, particle, field; the last good state is written);\n"
       "129, 130, 143: stopped by SIGHUP, SIGINT, SIGTERM after writing a checkpoint, a snapshot and summary.json\n"
       "(a second signal stops at once); continue with sph restart DIR.");
@@ -51,7 +56,10 @@ int main(int argc, char** argv) {
   long max_steps = 0;
   std::string out_dir;
   auto* run = app.add_subcommand("run", "run a deck, writing DIR/<deck>.pvd, .vtu snapshots and DIR/summary.json");
-  run->add_option("deck", deck_file, "input deck (TOML)")->required();
+  std::string cases_dir;
+  const char* cases_help = "folder of the shipped cases (default: $SPH_CASES_DIR, else the source tree's cases/)";
+  run->add_option("deck", deck_file, "input deck (TOML): a file, or a shipped case's name (sph cases)")->required();
+  run->add_option("--cases", cases_dir, cases_help);
   run->add_option("--threads,-t", options.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_option("--out,-o", out_dir, "output folder (default: the deck's output.directory)");
   run->add_option("--set,-s", overrides,
@@ -83,6 +91,20 @@ int main(int argc, char** argv) {
   auto* keys = app.add_subcommand(
       "keys", "list every deck key: unit, default (or derived rule), range or allowed choices (with their "
               "dimensions), the variant it applies to, and meaning");
+  bool markdown = false;
+  keys->add_flag("--markdown", markdown, "as Markdown: the deck reference, docs/deck-reference.md");
+
+  auto* cases = app.add_subcommand("cases", "list the shipped cases (cases/*.toml) by name, with each deck's title");
+  cases->add_flag("--markdown", markdown, "as a Markdown table");
+  cases->add_option("--cases", cases_dir, cases_help);
+
+  auto* explain = app.add_subcommand(
+      "explain",
+      "print a deck as it would run: every key's SI value and unit, its origin (deck line, --set, "
+      "default, derived) and meaning");
+  explain->add_option("deck", deck_file, "a deck file or a shipped case's name")->required();
+  explain->add_option("--set,-s", overrides, "override a deck value, as for run")->take_all();
+  explain->add_option("--cases", cases_dir, cases_help);
 
   try {
     app.parse(argc, argv);
@@ -97,13 +119,22 @@ int main(int argc, char** argv) {
   // which the writer reports (exit 1), instead of killing sph mid-file.
   std::signal(SIGXFSZ, SIG_IGN);
   if (keys->parsed()) {
-    std::cout << describe_deck_keys();
+    std::cout << (markdown ? deck_reference_markdown() : describe_deck_keys());
     return 0;
   }
   try {
     if (max_steps > 0) options.max_steps = max_steps;
     if (restart->parsed()) return report(restart_from, restart_run(restart_from, options));
-    const Deck deck = load_deck(deck_file, overrides);
+    if (cases->parsed()) {  // exit 2 if a deck does not load (it is listed with its error)
+      int failed = 0;
+      std::cout << list_cases(cases_directory(cases_dir), markdown, failed);
+      return failed > 0 ? 2 : 0;
+    }
+    const Deck deck = load_deck(find_deck(deck_file, cases_directory(cases_dir)), overrides);
+    if (explain->parsed()) {
+      std::cout << explain_deck(deck);
+      return 0;
+    }
     if (!out_dir.empty()) options.out = out_dir;
     return report(deck_file, run_deck(deck, options));
   } catch (const sph::output::CheckpointError& e) {
