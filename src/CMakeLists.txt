@@ -14,8 +14,13 @@ add_executable(sph main.cpp)
 target_link_libraries(sph PRIVATE sph_driver CLI11::CLI11)
 
 # The deck reference, generated from the key declarations; a test below fails while it is stale.
-add_custom_target(docs COMMAND sph keys --markdown > ${PROJECT_SOURCE_DIR}/docs/deck-reference.md
+# `docs` refreshes every generated document (other layers may add theirs to it).
+add_custom_target(deck_reference COMMAND sph keys --markdown > ${PROJECT_SOURCE_DIR}/docs/deck-reference.md
                   COMMENT "Writing docs/deck-reference.md (sph keys --markdown)" VERBATIM)
+if(NOT TARGET docs)
+  add_custom_target(docs)
+endif()
+add_dependencies(docs deck_reference)
 
 if(BUILD_TESTING)
   # The documented exit codes of the command line (README, sph --help).
