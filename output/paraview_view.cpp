@@ -56,14 +56,17 @@ std::string paraview_view_script(const ParaViewView& v) {
     << "    pass\n\n"
     << "reader = PVDReader(registrationName=series, FileName=os.path.join(folder, series))\n"
     << "view = GetActiveViewOrCreate('RenderView')\n"
+    << "picture = sys.argv[1] if len(sys.argv) > 1 and sys.argv[1].lower().endswith('.png') else None\n"
+    << "if picture:  # pvpython's off-screen view is 400 x 400: lay it out at the picture's size\n"
+    << "    view.ViewSize = [1600, 900]\n"
     << "display = Show(reader, view)\n";
-  if (v.point_radius > 0.0)
-    s << "# round splats of the particle spacing's radius: they touch at any zoom\n"
+  if (v.point_radius > 0.0 && v.dim >= 2)
+    s << "# round splats of a physical radius: they cover the lattice at any zoom\n"
       << "display.SetRepresentationType('Point Gaussian')\n"
       << "display.ShaderPreset = 'Plain circle'\n"
       << "display.GaussianRadius = " << number(v.point_radius) << "\n";
-  else
-    s << "display.SetRepresentationType('Points')\ndisplay.PointSize = 3\n";
+  else  // (1D: splats of the spacing vanish when the whole tube is in view; points keep their size on screen)
+    s << "display.SetRepresentationType('Points')\ndisplay.PointSize = 5\n";
   s << "ColorBy(display, ('POINTS', " << py(v.colour_by) << "))\n"
     << "lut = GetColorTransferFunction(" << py(v.colour_by) << ")\n";
   if (!v.categories.empty()) {
@@ -85,17 +88,14 @@ std::string paraview_view_script(const ParaViewView& v) {
     << "time = AnnotateTimeFilter(reader, registrationName='time', Format='t = {time:.4g} s')\n"
     << "time_display = Show(time, view)\ntime_display.WindowLocation = 'Upper Right Corner'\n\n"
     << "# the last snapshot\n"
-    << "scene = GetAnimationScene()\nscene.UpdateAnimationUsingDataTimeSteps()\n"
-    << "if reader.TimestepValues:\n"
-    << "    steps = reader.TimestepValues if isinstance(reader.TimestepValues, list) else [reader.TimestepValues]\n"
-    << "    scene.AnimationTime = steps[-1]\n";
+    << "scene = GetAnimationScene()\nscene.UpdateAnimationUsingDataTimeSteps()\nscene.GoToLast()\n";
   if (v.dim < 3)
     s << "view.InteractionMode = '2D'  # the run's plane (1D: points on the x axis)\n"
       << "view.CameraPosition = [0.0, 0.0, 1.0]\nview.CameraFocalPoint = [0.0, 0.0, 0.0]\n"
       << "view.CameraViewUp = [0.0, 1.0, 0.0]\nview.CameraParallelProjection = 1\n";
   s << "view.OrientationAxesVisibility = 1\nview.ResetCamera(False)\nRender(view)\n\n"
-    << "if len(sys.argv) > 1 and sys.argv[1].lower().endswith('.png'):\n"
-    << "    SaveScreenshot(sys.argv[1], view, ImageResolution=[1600, 900])\n";
+    << "if picture:\n"
+    << "    SaveScreenshot(picture, view, ImageResolution=[1600, 900])\n";
   return s.str();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // DIR/view.py: a ParaView Python script that opens a run's .pvd series the
 // way one looks at it first: particles as round splats of a physical radius
-// (so they stay touching at any zoom), coloured by a categorical array (the
+// (so they stay touching at any zoom; 1D: points of a fixed size on screen), coloured by a categorical array (the
 // material, with its names as the legend), a 2D camera for 1D and 2D runs,
 // the last snapshot, the title on the picture. Run it as
 //   paraview --script=DIR/view.py          (the GUI, ready to explore)
@@ -21,7 +21,7 @@ struct ParaViewView {
   int dim = 2;                          ///< 1 and 2: a 2D camera looking down -z
   std::string colour_by = "material";   ///< a point array
   std::vector<std::string> categories;  ///< value k of colour_by is categories[k] (empty: a continuous map)
-  double point_radius = 0.0;            ///< splat radius in the data's units (m); 0: ParaView's default points
+  double point_radius = 0.0;            ///< 2D/3D splat radius in the data's units (m); 0 (and 1D): points of 5 pixels
 };
 
 /// The script's text.

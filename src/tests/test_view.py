@@ -51,13 +51,14 @@ for deck, dim in (("cu_al_impact", 2), ("sod", 1)):
     check(annotations == [expected], f"{deck}: the legend names the materials {expected}: {annotations}")
     check(["set", "lut:material", "InterpretValuesAsCategories", 1] in calls, f"{deck}: a categorical map")
     radius = [c[3] for c in calls if c[:3] == ["set", "display:PVDReader", "GaussianRadius"]]
-    spacing = {"cu_al_impact": 0.115e-3, "sod": None}[deck]
-    if spacing:
-        check(radius and abs(radius[0] - 0.5 * spacing) < 1e-9, f"{deck}: splats of half the spacing: {radius}")
-    else:
-        check(radius and radius[0] > 0, f"{deck}: a splat radius: {radius}")
+    if dim == 2:  # the Cu/Al lattice spacing, 0.115 mm: circles of spacing / sqrt(2) cover it
+        check(radius and abs(radius[0] - 0.115e-3 / 2**0.5) < 1e-9, f"{deck}: splats of spacing/sqrt(2): {radius}")
+    else:  # 1D: points of a size on screen
+        check(not radius and ["set", "display:PVDReader", "PointSize", 5] in calls, f"{deck}: points of 5 px")
+    picture = [c[3] for c in calls if c[:3] == ["set", "view", "ViewSize"]]
+    check(picture == [[1600, 900]], f"{deck}: laid out at the picture's size when one is asked for: {picture}")
     check(["set", "view", "InteractionMode", "2D"] in calls, f"{deck}: a 2D camera for a {dim}D run")
-    check(["set", "scene", "AnimationTime", 1.0] in calls, f"{deck}: the last snapshot")
+    check(["scene.GoToLast", []] in calls, f"{deck}: the last snapshot")
     check(["SaveScreenshot", str(work / "shot.png")] in calls, f"{deck}: pvpython view.py PICTURE.png saves it")
     # a moved folder: the script finds the series beside itself
     moved = work / (deck + "_moved")
@@ -65,7 +66,8 @@ for deck, dim in (("cu_al_impact", 2), ("sod", 1)):
     calls = run_view(moved / "view.py")
     reader = [c for c in calls if c[0] == "PVDReader"]
     check(reader and reader[0][1]["FileName"] == repr(str(moved / (deck + ".pvd"))), f"{deck}: moved folder: {reader}")
-    check(not [c for c in calls if c[0] == "SaveScreenshot"], f"{deck}: no picture unless asked")
+    check(not [c for c in calls if c[0] == "SaveScreenshot" or c[1:3] == ["view", "ViewSize"]],
+          f"{deck}: no picture (nor its layout) unless asked")
 
 # --no-output: no series, so no view
 d = work / "no_output"
