@@ -33,6 +33,12 @@ class PvdSeries {
   // The XML text of the collection with the current entries.
   std::string xml() const;
 
+  // The series a .pvd lists (what xml() writes: one <DataSet timestep="t" ... file="f"/> per
+  // snapshot, XML entities decoded), bound to that file. Throws std::runtime_error naming the
+  // file and what is wrong: unreadable, no <Collection>, a DataSet without a finite timestep
+  // or without a file.
+  static PvdSeries read(const std::filesystem::path& pvd_file);
+
  private:
   std::filesystem::path pvd_file_;
   std::vector<std::pair<double, std::string>> entries_;

@@ -1,11 +1,19 @@
 # src/: the driver (deck, units, set-up, run loop, CLI). Ties the layers together.
 # muParser (Debian's libmuparser-dev): the expressions of a deck's initial fields (initial_fields.cpp).
 find_package(muparser REQUIRED)
+# Spawning programs without a shell, and the plotting scripts (src/plot/*.py, run from the
+# source tree: an edit needs no rebuild, a traceback names the file) under the Python that has
+# matplotlib. A library of its own, so the validation reports' tools use it without the driver.
+add_library(sph_spawn STATIC spawn.cpp)
+target_include_directories(sph_spawn PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(sph_spawn PRIVATE SPH_PYTHON="/usr/bin/python3"
+                                             SPH_DRIVER_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot")
+
 add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp initial_fields.cpp simulation.cpp run.cpp
-            checkpoints.cpp interrupt.cpp)
+            checkpoints.cpp interrupt.cpp plot_run.cpp)
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
-                      PRIVATE muparser::muparser)
+target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output sph_spawn tomlplusplus::tomlplusplus
+                      OpenMP::OpenMP_CXX PRIVATE muparser::muparser)
 
 add_executable(sph main.cpp)
 target_link_libraries(sph PRIVATE sph_driver CLI11::CLI11)
@@ -29,6 +37,12 @@ if(BUILD_TESTING)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_interrupt.py $<TARGET_FILE:sph>
                    ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/interrupt_runs)
   set_tests_properties(sph_interrupt_and_restart PROPERTIES TIMEOUT 600)
+  # sph plot on short Sod, Cu/Al and 3D runs and a history.csv fixture: the PNGs, their pixels
+  # and text chunks, the exit codes (Debian's python3 with matplotlib and numpy).
+  add_test(NAME sph_plot
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_plot.py $<TARGET_FILE:sph>
+                   ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/plot_runs)
+  set_tests_properties(sph_plot PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
   sph_exit_code_test(output_folder_below_a_file 1 run ${PROJECT_SOURCE_DIR}/cases/sod.toml --max-steps 3 --quiet
                      --out ${PROJECT_SOURCE_DIR}/cases/sod.toml/out)
   sph_exit_code_test(particles_outside_wall 2 run ${PROJECT_SOURCE_DIR}/cases/jet.toml --set boundary.0.normal=[0,-1]

@@ -2,12 +2,14 @@
 //   sph run DECK [--threads N] [--out DIR] [--set section.key=value ...] [--max-steps N] [--no-output]
 //   sph restart DIR|FILE [--max-steps N] [--threads N] [--checkpoint-every N]
 //   sph keys     (every deck key: unit, default or derived rule, range or choices, variant, meaning)
+//   sph plot DIR [--field F ...] [--time T ...] [--all] [--out PICDIR] [--list]   (src/plot_run.hpp)
 #include <csignal>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
 #include "src/interrupt.hpp"
+#include "src/plot_run.hpp"
 #include "src/run.hpp"
 
 namespace {
@@ -84,6 +86,21 @@ int main(int argc, char** argv) {
       "keys", "list every deck key: unit, default (or derived rule), range or allowed choices (with their "
               "dimensions), the variant it applies to, and meaning");
 
+  PlotOptions plot_options;
+  auto* plot = app.add_subcommand(
+      "plot", "PNG pictures of a run folder into DIR/plots: snapshots coloured by a field (the last, or the nearest to "
+              "each --time), and history.csv as line plots; exit 2 for a missing folder, an unknown field (the "
+              "fields are listed) or a bad time");
+  plot->add_option("dir", plot_options.run, "run folder (or its .pvd series)")->required();
+  plot->add_option("--field,-f", plot_options.fields,
+                   "point fields (default: material density pressure velocity); a vector's name is its magnitude, "
+                   "velocity_x a component")
+      ->delimiter(',');
+  plot->add_option("--time", plot_options.times, "snapshot times, SI or with a unit (\"6.4 us\"): the nearest each");
+  plot->add_flag("--all", plot_options.all, "every snapshot");
+  plot->add_option("--out,-o", plot_options.out, "folder for the PNGs (default DIR/plots)");
+  plot->add_flag("--list", plot_options.list, "list the snapshots and fields, draw nothing");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help
@@ -101,6 +118,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
+    if (plot->parsed()) {
+      plot_run(plot_options, std::cout);
+      return 0;
+    }
     if (max_steps > 0) options.max_steps = max_steps;
     if (restart->parsed()) return report(restart_from, restart_run(restart_from, options));
     const Deck deck = load_deck(deck_file, overrides);
@@ -111,6 +132,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const DeckError& e) {
     std::cerr << "sph: bad deck: " << e.what() << "\n";
+    return 2;
+  } catch (const PlotError& e) {
+    std::cerr << "sph: cannot plot: " << e.what() << "\n";
     return 2;
   } catch (const RunError& e) {
     std::cerr << "sph: run stopped: " << e.what() << "\n";

@@ -23,12 +23,12 @@ target_include_directories(sph_validation PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The reports' tools: Markdown tables and number formats (table), the cases'
 # reference files (reference), plot scripts run with an argument vector and no
-# shell (plot, under the Python that has matplotlib).
+# shell (plot: validation/*.py, and the driver's particle pictures, through
+# src/spawn.hpp under the Python that has matplotlib).
 add_library(sph_report STATIC table.cpp reference.cpp plot.cpp)
 target_include_directories(sph_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_report PRIVATE tomlplusplus::tomlplusplus)
-target_compile_definitions(sph_report PRIVATE SPH_PYTHON="/usr/bin/python3"
-                                              SPH_PLOT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(sph_report PUBLIC sph_spawn PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(sph_report PRIVATE SPH_PLOT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # What several cases share on top of the driver: the reports' command line
 # (case_run), the Sod runs (sod: the sod, sod_runs, sod_convergence and

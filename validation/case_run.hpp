@@ -34,6 +34,14 @@ inline Arrays2D arrays_of(const physics::Particles<2>& p) {
   return a;
 }
 
+/// The deck's material names in its order (a particle's `material` indexes them): the legend
+/// of the particle pictures (plot_particles' --names).
+inline std::vector<std::string> material_names(const driver::Deck& deck) {
+  std::vector<std::string> names;
+  for (const auto& m : deck.materials) names.push_back(m.name);
+  return names;
+}
+
 /// The command line every case report takes:
 ///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...] [--reference FILE]
 /// It loads the deck and the case's reference numbers, sets the thread count

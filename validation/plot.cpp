@@ -1,54 +1,19 @@
 #include "validation/plot.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <stdexcept>
-
-extern char** environ;
-
-#ifndef SPH_PYTHON
-#error "SPH_PYTHON (the interpreter with matplotlib) must be defined by the build"
-#endif
 #ifndef SPH_PLOT_SCRIPT_DIR
 #error "SPH_PLOT_SCRIPT_DIR (validation/ in the source tree) must be defined by the build"
 #endif
 
 namespace sph::validation {
 
-int run_program(const std::vector<std::string>& argv) {
-  if (argv.empty()) throw std::invalid_argument("run_program: no program");
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  std::fflush(stdout);
-  std::fflush(stderr);
-  pid_t pid = 0;
-  if (const int err = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ))
-    throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(err));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("waiting for " + argv[0] + ": " + std::strerror(errno));
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 1;
-}
-
-const char* plot_python() { return SPH_PYTHON; }
 std::string plot_script_dir() { return SPH_PLOT_SCRIPT_DIR; }
 
 void run_plot(const std::string& script, const std::vector<std::string>& arguments) {
-  std::vector<std::string> argv{plot_python(), plot_script_dir() + "/" + script};
-  argv.insert(argv.end(), arguments.begin(), arguments.end());
-  if (run_program(argv) != 0) {
-    std::string command;
-    for (const auto& a : argv) command += (command.empty() ? "" : " ") + ("'" + a + "'");
-    throw std::runtime_error("plot failed (needs " + std::string(plot_python()) +
-                             " with python3-matplotlib): " + command);
-  }
+  driver::run_python_script(plot_script_dir() + "/" + script, arguments);
+}
+
+void plot_particles(const std::vector<std::string>& arguments) {
+  driver::run_python_script(driver::plot_script("particles.py"), arguments);
 }
 
 }  // namespace sph::validation

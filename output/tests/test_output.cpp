@@ -332,6 +332,37 @@ TEST_CASE("PvdSeries rewrites a complete collection after each add", "[pvd]") {
   REQUIRE(series.entries().size() == 3);
 }
 
+TEST_CASE("PvdSeries::read gives back what add wrote, and names what is wrong", "[pvd]") {
+  TempDir dir;
+  const fs::path pvd = dir.path / "run.pvd";
+  PvdSeries series(pvd);
+  series.add(0.0, "run_0000.vtu");
+  series.add(1.0 / 3.0, "sub dir/a&b <\"q\"> 'x'.vtu");
+  series.add(6.4e-6, "run_0002.vtu");
+  const PvdSeries back = PvdSeries::read(pvd);
+  REQUIRE(back.entries() == series.entries());  // times bitwise (%.17g), names decoded
+  REQUIRE(back.path() == pvd);
+
+  auto refused = [&](const std::string& text) {
+    std::ofstream(dir.path / "bad.pvd") << text;
+    try {
+      PvdSeries::read(dir.path / "bad.pvd");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("read");
+  };
+  const std::string head = "<VTKFile type=\"Collection\"><Collection>";
+  CHECK_THAT(refused("<VTKFile/>"), Catch::Contains("bad.pvd") && Catch::Contains("no <Collection>"));
+  CHECK_THAT(refused(head + "<DataSet file=\"a.vtu\"/>"), Catch::Contains("DataSet 1 has no timestep"));
+  CHECK_THAT(refused(head + "<DataSet timestep=\"0\" file=\"a.vtu\"/><DataSet timestep=\"1e\" file=\"b.vtu\"/>"),
+             Catch::Contains("DataSet 2: timestep '1e' is not a finite number"));
+  CHECK_THAT(refused(head + "<DataSet timestep=\"nan\" file=\"a.vtu\"/>"), Catch::Contains("not a finite number"));
+  CHECK_THAT(refused(head + "<DataSet timestep='0' group=\"\"/>"), Catch::Contains("DataSet 1 has no file"));
+  CHECK_THAT(refused(head + "<DataSet timestep='2' file='c.vtu'/>"), Catch::Equals("read"));  // either quote
+  CHECK_THROWS_WITH(PvdSeries::read(dir.path / "none.pvd"), Catch::Contains("none.pvd"));
+}
+
 TEST_CASE("JsonObject dumps ordered, escaped, exact text", "[json]") {
   JsonObject inner;
   inner.set("note", "say \"hi\"\nbye\\")

@@ -207,8 +207,8 @@ TEST_CASE("a plot script draws a title with quotes, $ and spaces", "[validation]
   Scratch scratch;
   const fs::path csv = scratch.dir / "particles.csv", png = scratch.dir / "a \"quoted\" $name.png";
   std::ofstream(csv) << "x,y,material\n0,0,0\n1,0,1\n0,1,0\n";
-  run_plot("plot_particles.py", {csv.string(), png.string(), "--color", "material", "--categorical", "--title",
-                                 "Zn \"rod\" on 'plate' at $5 and $HOME, $^$, t = 10.5 us"});
+  plot_particles({csv.string(), png.string(), "--color", "material", "--categorical", "--title",
+                  "Zn \"rod\" on 'plate' at $5 and $HOME, $^$, t = 10.5 us"});
   CHECK(fs::file_size(png) > 1000);
   CHECK_THROWS_AS(run_plot("no_such_plot.py", {}), std::runtime_error);
 }

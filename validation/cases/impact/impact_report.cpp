@@ -219,13 +219,21 @@ int main(int argc, char** argv) {
     }
 
     const bool by_material = deck.materials.size() > 1;
-    const std::string colour = by_material ? "material" : "body";
+    // The pictures' colouring: the materials by name, or for one material the two bodies; failed particles as x.
+    std::vector<std::string> colouring{"--color", by_material ? "material" : "body", "--categorical", "--failed",
+                                       "failed", "--scale", "1e3", "--unit", "mm", "--names"};
+    const std::vector<std::string> names = by_material ? material_names(deck) : std::vector<std::string>{"rod", "plate"};
+    colouring.insert(colouring.end(), names.begin(), names.end());
+    auto picture = [&](const fs::path& dir, const std::string& stem, const std::string& title) {
+      std::vector<std::string> args{(dir / (stem + ".csv")).string(), (dir / (stem + ".png")).string(), "--title",
+                                    title};
+      args.insert(args.end(), colouring.begin(), colouring.end());
+      plot_particles(args);
+    };
     md << "\nPictures (coloured by " << (by_material ? "material" : "body: rod / plate") << "):\n\n";
     for (const auto& s : h.samples) {
       const std::string stem = format("particles_%.4gus", s.t * 1e6);
-      run_plot("plot_particles.py", {(out / (stem + ".csv")).string(), (out / (stem + ".png")).string(), "--color",
-                                     colour, "--categorical", "--scale", "1e3", "--unit", "mm", "--title",
-                                     deck.title + ", t = " + general(s.t * 1e6, 4, "-") + " us"});
+      picture(out, stem, deck.title + ", t = " + general(s.t * 1e6, 4, "-") + " us");
       md << "![" << stem << "](" << stem << ".png) ";
     }
     md << "\n";
@@ -258,9 +266,7 @@ int main(int argc, char** argv) {
         std::cout << study.markdown_row(study.rows() - 1);
         if (!(v.spall && v.stress)) {
           const std::string stem = format("particles_%.4gus", times.back() * 1e6);
-          run_plot("plot_particles.py", {(dir / (stem + ".csv")).string(), (dir / (stem + ".png")).string(),
-                                         "--color", colour, "--categorical", "--scale", "1e3", "--unit", "mm",
-                                         "--title", v.name});
+          picture(dir, stem, v.name);
           pictures_md += "![" + v.name + "](" + dir.filename().string() + "/" + stem + ".png) ";
         }
       }

@@ -86,8 +86,8 @@ int main(int argc, char** argv) {
                                 "--xlabel", "t [us]", "--ylabel", "velocity along the wall [m/s]",
                                 "--title", "Jet particles: max and min velocity (Fig. 4)"});
     for (const std::string pic : {"particles_04us", "particles_08us", "particles_14us"})
-      run_plot("plot_particles.py", {(out / (pic + ".csv")).string(), (out / (pic + ".png")).string(), "--color", "vx",
-                                     "--scale", "1e3", "--unit", "mm", "--size", "4", "--title", pic});
+      plot_particles({(out / (pic + ".csv")).string(), (out / (pic + ".png")).string(), "--color", "vx", "--color-unit",
+                      "m/s", "--scale", "1e3", "--unit", "mm", "--size", "4", "--title", pic});
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "jet_report: " << e.what() << "\n";
