@@ -15,7 +15,7 @@ value (--names: the name of 0, 1, ...). 1D: the field against x. 3D: the project
 onto the x-y plane, nearer particles (larger z) drawn on top, with a note saying so.
 --size auto (the default) makes a marker 1.45 particle spacings wide in the picture when the CSV
 has a column `spacing` (in the coordinates' unit before --scale), else 0.6 pt^2. A 2D or 3D
-picture is 8 in (1200 px) wide and as tall as the particles' box needs (450 to 1200 px); 1D
+picture is 8 in (1200 px) wide and as tall as the particles' box needs (300 to 1200 px); 1D
 is 1200 x 900.
 Particles whose --failed column is not 0 are drawn as 'x' in their colour (legend: how many).
 The PNG carries text chunks for its tests: Title, sph:field, sph:legend (the category names),
@@ -117,7 +117,7 @@ def main():
 
     if args.dimension == 1:
         fig, ax = plt.subplots(figsize=(8, 6), dpi=150, layout="constrained")
-    else:  # the figure as tall as the particles' box needs at 8 in wide (3 to 8 in): no empty bands
+    else:  # the figure as tall as the particles' box needs at 8 in wide (2 to 8 in): no empty bands
         span_x = (x.min(), x.max()) if len(x) else (0.0, 1.0)
         span_y = (y.min(), y.max()) if len(y) else (0.0, 1.0)
         pad = 0.02 * max(span_x[1] - span_x[0], span_y[1] - span_y[0], 1e-30)
@@ -126,7 +126,7 @@ def main():
         left, right = 0.1, (0.97 if args.categorical else 0.84)  # of the width; right of it: the colour bar
         below, above = 0.6, (0.75 if args.dimension == 3 else 0.5)  # inches: the x label; the title (and note)
         height = (right - left) * 8.0 * (ylim[1] - ylim[0]) / (xlim[1] - xlim[0]) + below + above
-        height = min(8.0, max(3.0, height))
+        height = min(8.0, max(2.0, height))
         fig = plt.figure(figsize=(8, height), dpi=150)
         ax = fig.add_axes([left, below / height, right - left, 1.0 - (below + above) / height])
     metadata = {"Title": args.title, "sph:field": value_label, "sph:particles": str(len(x)), "sph:failed": str(int(failed.sum()))}

@@ -72,7 +72,7 @@ def png_text(path):
     return out
 
 
-PICTURE_2D = (1200, (450, 1200))  # 8 in at 150 dpi, as tall as the particles' box needs (3 to 8 in)
+PICTURE_2D = (1200, (300, 1200))  # 8 in at 150 dpi, as tall as the particles' box needs (2 to 8 in)
 
 
 def picture(path, size):
