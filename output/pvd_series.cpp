@@ -58,8 +58,8 @@ std::string xml_unescaped(const std::string& s) {
 // The value of attribute `name` in the element text `element` (either quote), or nothing.
 bool attribute(const std::string& element, const std::string& name, std::string& value) {
   for (std::size_t at = element.find(name); at != std::string::npos; at = element.find(name, at + 1)) {
-    const bool starts_word = at > 0 && (element[at - 1] == ' ' || element[at - 1] == '\t' ||
-                                        element[at - 1] == '\n' || element[at - 1] == '\r');
+    const bool starts_word = at > 0 && (element[at - 1] == ' ' || element[at - 1] == '\t' || element[at - 1] == '\n' ||
+                                        element[at - 1] == '\r');
     std::size_t k = at + name.size();
     while (k < element.size() && (element[k] == ' ' || element[k] == '\t')) ++k;
     if (!starts_word || k >= element.size() || element[k] != '=') continue;

@@ -88,9 +88,10 @@ int main(int argc, char** argv) {
 
   PlotOptions plot_options;
   auto* plot = app.add_subcommand(
-      "plot", "PNG pictures of a run folder into DIR/plots: snapshots coloured by a field (the last, or the nearest to "
-              "each --time), and history.csv as line plots; exit 2 for a missing folder, an unknown field (the "
-              "fields are listed) or a bad time");
+      "plot",
+      "PNG pictures of a run folder into DIR/plots: snapshots coloured by a field (the last, or the nearest to "
+      "each --time), and history.csv as line plots; exit 2 for a missing folder, an unknown field (the "
+      "fields are listed) or a bad time");
   plot->add_option("dir", plot_options.run, "run folder (or its .pvd series)")->required();
   plot->add_option("--field,-f", plot_options.fields,
                    "point fields (default: material density pressure velocity); a vector's name is its magnitude, "

@@ -213,8 +213,9 @@ std::vector<fs::path> plot_run(const PlotOptions& options, std::ostream& log) {
     throw PlotError(dir.string() + " holds no .pvd series and no history.csv: not a run folder (sph run DECK --out " +
                     dir.string() + " writes one)");
   if (!series && (!options.fields.empty() || !options.times.empty() || options.all))
-    throw PlotError(dir.string() + " holds no .pvd series (a run with --no-output): --field, --time and --all need "
-                                   "snapshots; only history.csv can be drawn");
+    throw PlotError(dir.string() +
+                    " holds no .pvd series (a run with --no-output): --field, --time and --all need "
+                    "snapshots; only history.csv can be drawn");
 
   const RunDescription run = describe_run(dir);
   const fs::path out = options.out.empty() ? dir / "plots" : options.out;
@@ -238,8 +239,8 @@ std::vector<fs::path> plot_run(const PlotOptions& options, std::ostream& log) {
       }
       if (!std::isfinite(t)) throw PlotError("--time '" + text + "' is not a finite time");
       const std::size_t k = nearest(entries, t);
-      log << "--time " << text << ": the nearest snapshot is " << entries[k].second << " at t = "
-          << time_text(entries[k].first, unit) << "\n";
+      log << "--time " << text << ": the nearest snapshot is " << entries[k].second
+          << " at t = " << time_text(entries[k].first, unit) << "\n";
       if (std::find(chosen.begin(), chosen.end(), k) == chosen.end()) chosen.push_back(k);
     }
     const fs::path base = series->path().parent_path();
@@ -258,38 +259,40 @@ std::vector<fs::path> plot_run(const PlotOptions& options, std::ostream& log) {
             << (has_history ? "history: " + history.string() : "no history.csv") << "\n";
         continue;
       }
-      const std::vector<std::string> asked =
-          options.fields.empty() ? std::vector<std::string>{"material", "density", "pressure", "velocity"}
-                                 : options.fields;
+      const std::vector<std::string> asked = options.fields.empty() ? std::vector<std::string>{"material", "density",
+                                                                                               "pressure", "velocity"}
+                                                                    : options.fields;
       std::vector<FieldChoice> fields;
       for (const std::string& name : asked) {
-        const auto f = std::find_if(available.begin(), available.end(), [&](const FieldChoice& c) { return c.name == name; });
+        const auto f = std::find_if(available.begin(), available.end(),
+                                    [&](const FieldChoice& c) { return c.name == name; });
         if (f == available.end())
-          throw PlotError("--field '" + name + "': " + vtu.string() + " has no such field; its fields: " +
-                          names_of(available));
+          throw PlotError("--field '" + name + "': " + vtu.string() +
+                          " has no such field; its fields: " + names_of(available));
         fields.push_back(*f);
       }
       fs::create_directories(out, ec);
       if (ec) throw std::runtime_error("cannot create '" + out.string() + "': " + ec.message());
       const std::string stem = fs::path(entries[k].second).stem().string();
-      const std::string title = (run.title.empty() ? series->path().stem().string() : run.title) + ", t = " +
-                                time_text(entries[k].first, unit);
+      const std::string title = (run.title.empty() ? series->path().stem().string() : run.title) +
+                                ", t = " + time_text(entries[k].first, unit);
       for (const FieldChoice& field : fields) {
         const fs::path png = out / (stem + "_" + field.name + ".png");
         TemporaryCsv csv{out / (".plot_" + std::to_string(::getpid()) + "_" + stem + "_" + field.name + ".csv")};
         write_columns(csv.file, points, field, dimension);
         const bool categorical = field.array == "material";
-        const std::string label = field.component < 0 && field.array == field.name ? "|" + field.name + "|" : field.name;
+        const std::string label = field.component < 0 && field.array == field.name ? "|" + field.name + "|"
+                                                                                   : field.name;
         std::vector<std::string> args{csv.file.string(), png.string(),
-                                      "--color", "value",
-                                      "--color-label", categorical ? "material" : label,
-                                      "--dimension", std::to_string(dimension),
-                                      "--scale", "1e3",
-                                      "--unit", "mm",
-                                      "--title", title,
-                                      "--failed", "failed",
-                                      "--metadata", "sph:snapshot=" + entries[k].second,
-                                      "--metadata", "sph:time=" + time_text(entries[k].first, unit)};
+                                      "--color",         "value",
+                                      "--color-label",   categorical ? "material" : label,
+                                      "--dimension",     std::to_string(dimension),
+                                      "--scale",         "1e3",
+                                      "--unit",          "mm",
+                                      "--title",         title,
+                                      "--failed",        "failed",
+                                      "--metadata",      "sph:snapshot=" + entries[k].second,
+                                      "--metadata",      "sph:time=" + time_text(entries[k].first, unit)};
         if (categorical) {
           args.push_back("--categorical");
           if (!run.materials.empty()) {
@@ -300,8 +303,8 @@ std::vector<fs::path> plot_run(const PlotOptions& options, std::ostream& log) {
           args.insert(args.end(), {"--color-unit", u});
         }
         run_python_script(plot_script("particles.py"), args);
-        log << "wrote " << png.string() << " (" << field.name << ", " << entries[k].second << ", t = "
-            << time_text(entries[k].first, unit) << ")\n";
+        log << "wrote " << png.string() << " (" << field.name << ", " << entries[k].second
+            << ", t = " << time_text(entries[k].first, unit) << ")\n";
         written.push_back(png);
       }
     }

@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
                                 sr + ":t_ms:peak:SPH peak:s", "--xlabel", "t [ms]", "--ylabel", "shock radius"});
     for (double t : pictures) {
       const std::string stem = format("particles_%.4gms", t * 1e3);
-      plot_particles({(out / (stem + ".csv")).string(), (out / (stem + ".png")).string(), "--color", "density",
-                      "--title", stem});
+      plot_particles(
+          {(out / (stem + ".csv")).string(), (out / (stem + ".png")).string(), "--color", "density", "--title", stem});
     }
     return 0;
   } catch (const std::exception& e) {

@@ -220,9 +220,18 @@ int main(int argc, char** argv) {
 
     const bool by_material = deck.materials.size() > 1;
     // The pictures' colouring: the materials by name, or for one material the two bodies; failed particles as x.
-    std::vector<std::string> colouring{"--color", by_material ? "material" : "body", "--categorical", "--failed",
-                                       "failed", "--scale", "1e3", "--unit", "mm", "--names"};
-    const std::vector<std::string> names = by_material ? material_names(deck) : std::vector<std::string>{"rod", "plate"};
+    std::vector<std::string> colouring{"--color",
+                                       by_material ? "material" : "body",
+                                       "--categorical",
+                                       "--failed",
+                                       "failed",
+                                       "--scale",
+                                       "1e3",
+                                       "--unit",
+                                       "mm",
+                                       "--names"};
+    const std::vector<std::string> names = by_material ? material_names(deck)
+                                                       : std::vector<std::string>{"rod", "plate"};
     colouring.insert(colouring.end(), names.begin(), names.end());
     auto picture = [&](const fs::path& dir, const std::string& stem, const std::string& title) {
       std::vector<std::string> args{(dir / (stem + ".csv")).string(), (dir / (stem + ".png")).string(), "--title",

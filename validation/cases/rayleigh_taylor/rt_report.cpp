@@ -87,9 +87,14 @@ int main(int argc, char** argv) {
                                 a + ":t:bubble:bubble:s", "--xlabel", "t [s]", "--ylabel", "y"});
     for (double t : pictures) {
       const std::string stem = format("particles_%.3gs", t);
-      std::vector<std::string> args{(out / (stem + ".csv")).string(), (out / (stem + ".png")).string(), "--color",
-                                    "material", "--categorical", "--title",
-                                    "t = " + std::to_string(t).substr(0, 4) + " s", "--names"};
+      std::vector<std::string> args{(out / (stem + ".csv")).string(),
+                                    (out / (stem + ".png")).string(),
+                                    "--color",
+                                    "material",
+                                    "--categorical",
+                                    "--title",
+                                    "t = " + std::to_string(t).substr(0, 4) + " s",
+                                    "--names"};
       const std::vector<std::string> names = material_names(deck);
       args.insert(args.end(), names.begin(), names.end());
       plot_particles(args);
