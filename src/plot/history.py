@@ -20,6 +20,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from particles import literal, superscripts  # noqa: E402  (beside this script)
 
 # (panel title, columns), in the order drawn; a column absent from the file is skipped.
 PANELS = [
@@ -38,11 +39,6 @@ PANELS = [
 NOT_PLOTTED = {"cycle", "t"}
 # SI unit -> (shown unit, factor)
 SHOWN = {"m": ("mm", 1e3), "m/s": ("km/s", 1e-3)}
-
-
-def literal(text):
-    """A title as given (e.g. a deck's): '$' is a dollar, not mathtext."""
-    return text.replace("$", r"\$")
 
 
 def read_history(path):
@@ -130,7 +126,7 @@ def main():
         shown_units = sorted({shown_as.get(u, (u, 1.0))[0] for u in panel_units})
         unit_text = ", ".join(u for u in shown_units if u)
         ax.set_title(panel_title, fontsize=9)
-        ax.set_ylabel(unit_text.replace("^2", "\u00b2").replace("^3", "\u00b3"), fontsize=8)
+        ax.set_ylabel(superscripts(unit_text), fontsize=8)
         ax.set_xlabel("t [%s]" % tname, fontsize=8)
         ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)

@@ -49,6 +49,11 @@ def literal(text):
     return text.replace("$", r"\$")
 
 
+def superscripts(unit):
+    """kg/m^3 as kg/m\u00b3 (outside mathtext matplotlib draws '^' as it is)."""
+    return unit.replace("^2", "\u00b2").replace("^3", "\u00b3")
+
+
 def readable(unit, values):
     """The unit to show `values` (SI, in `unit`) in, and the factor to it."""
     finite = values[np.isfinite(values)]
@@ -56,7 +61,7 @@ def readable(unit, values):
     for above, shown, factor in READABLE.get(unit, []):
         if largest >= above:
             return shown, factor
-    return unit.replace("^2", "\u00b2").replace("^3", "\u00b3"), 1.0
+    return superscripts(unit), 1.0
 
 
 def read_columns(path, needed):
