@@ -4,13 +4,14 @@
 usage: history.py history.csv out.png [--title T]
 
 The file (written by `sph run`): comment lines "# sph history: <deck file>  (<title>)" and
-"# units: ,s,s,kg,..." (one unit per column, "" for counts), then a header of column names,
+"# units: ,s,s,kg,..." (one unit per column, "" for counts; other comment lines are notes),
+then a header of column names,
 then one row per cycle (numbers; nan where a value is not defined). Each column is placed by its
 name into a panel: energies; drifts; maximum density and pressure; the smoothing-length range;
 failed particles; the time step; the impact observables (lengths in mm, the front velocity in
 km/s) when present; mass; momentum. Any other column goes to a panel of its unit. Lengths are
 shown in mm, velocities in km/s, times (t, dt) in s, ms or us by the run's last time.
-The PNG carries the text chunk sph:panels (the panel titles, '; ' between them).
+The PNG carries the text chunks Title and sph:panels (the panel titles, '; ' between them).
 """
 import argparse
 import math
@@ -52,8 +53,8 @@ def read_history(path):
                     continue
                 if text.startswith("#"):
                     body = text[1:].strip()
-                    if body.startswith("sph history:") and "(" in body and body.endswith(")"):
-                        title = body[body.index("(") + 1:-1]
+                    if body.startswith("sph history:") and "  (" in body and body.endswith(")"):
+                        title = body[body.index("  (") + 3:-1]
                     elif body.startswith("units:"):
                         units = [u.strip() for u in body[len("units:"):].split(",")]
                     continue
@@ -132,8 +133,9 @@ def main():
         ax.grid(alpha=0.3)
         if len(present) > 1:
             ax.legend(fontsize=7)
-    fig.suptitle(literal(args.title if args.title is not None else title), fontsize=10)
-    fig.savefig(args.output, metadata={"sph:panels": "; ".join(p for p, _ in panels)})
+    heading = args.title if args.title is not None else title
+    fig.suptitle(literal(heading), fontsize=10)
+    fig.savefig(args.output, metadata={"Title": heading, "sph:panels": "; ".join(p for p, _ in panels)})
 
 
 if __name__ == "__main__":

@@ -25,6 +25,7 @@ sph:failed, and each --metadata KEY=VALUE.
 import argparse
 import csv
 import math
+import re
 import sys
 
 import matplotlib
@@ -41,6 +42,7 @@ READABLE = {
     "m": [(0.0, "mm", 1e3)],
     "J/kg": [(1e6, "MJ/kg", 1e-6), (1e3, "kJ/kg", 1e-3)],
     "kg/m^3": [(100.0, "g/cm\u00b3", 1e-3)],
+    "kg/m3": [(100.0, "g/cm\u00b3", 1e-3)],
 }
 
 
@@ -50,8 +52,8 @@ def literal(text):
 
 
 def superscripts(unit):
-    """kg/m^3 as kg/m\u00b3 (outside mathtext matplotlib draws '^' as it is)."""
-    return unit.replace("^2", "\u00b2").replace("^3", "\u00b3")
+    """kg/m^3 and kg/m3 as kg/m\u00b3 (outside mathtext matplotlib draws '^' as it is)."""
+    return re.sub(r"(?<=[A-Za-z])\^?([23])(?![0-9])", lambda m: "\u00b2" if m.group(1) == "2" else "\u00b3", unit)
 
 
 def readable(unit, values):

@@ -211,6 +211,7 @@ shutil.copy(fixture, hist / "history.csv")
 code, out, err = sph_run("plot", hist)
 check(code == 0, f"history only: {code} {err}")
 pixels, text = picture(hist / "plots" / "history.png", (1210, 1716))
+check(text.get("Title") == "Cu disk on Al plate at 5.55 km/s, 16 272 particles", f"the deck's title: {text.get('Title')}")
 panels = text.get("sph:panels", "").split("; ")
 for panel in ("energies", "drifts (relative to the start)", "maximum density", "maximum pressure",
               "smoothing length range", "failed particles", "debris cloud and hole", "debris front velocity",
