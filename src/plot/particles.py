@@ -20,7 +20,7 @@ is 1200 x 900.
 Particles whose --failed column is not 0 are drawn as 'x' in their colour (legend: how many).
 The PNG carries text chunks for its tests: Title, sph:field, sph:legend (the category names),
 sph:colorbar (the colour bar's pixel box x0 y0 x1 y1, from the top left), sph:particles,
-sph:failed, and each --metadata KEY=VALUE.
+sph:failed, sph:note (3D), and each --metadata KEY=VALUE.
 """
 import argparse
 import csv
@@ -188,8 +188,9 @@ def main():
         handles.append(Line2D([], [], linestyle="", marker="x", color="k", label="failed (%d)" % failed.sum()))
     if handles:
         ax.legend(handles=handles, loc="best", fontsize=8, framealpha=0.8)
-    note = "\nprojection along z of all %d particles, larger z on top" % len(x) if args.dimension == 3 else ""
-    ax.set_title(literal(args.title) + note, fontsize=10)
+    if args.dimension == 3:
+        metadata["sph:note"] = "projection along z of all %d particles, larger z on top" % len(x)
+    ax.set_title(literal(args.title) + ("\n" + metadata["sph:note"] if "sph:note" in metadata else ""), fontsize=10)
 
     fig.canvas.draw()
     if args.dimension != 1 and not args.categorical:

@@ -3,7 +3,7 @@
 
   test_plot.py SPH CASES_DIR WORK_DIR
 
-1. A short 2D Cu/Al run (20 cycles, snapshots every 0.05 us): `sph plot DIR` draws the last
+1. A short 2D Cu/Al run (80 cycles, snapshots every 0.05 us; tens of particles have failed): `sph plot DIR` draws the last
    snapshot for material, density, pressure and velocity; each PNG is a PNG of the figure's
    size, not blank; a field's colour bar is there (its pixels change along it and are a
    colour scale); the material picture has no colour bar, two particle colours and the
@@ -116,12 +116,12 @@ def colour_bar(path, pixels, text):
 
 # 1. Cu/Al, 2D
 cu = fresh("cu_al")
-code, out, err = sph_run("run", cases / "cu_al_impact.toml", "--max-steps", 20, "--threads", 2, "--quiet", "--out", cu,
+code, out, err = sph_run("run", cases / "cu_al_impact.toml", "--max-steps", 80, "--threads", 2, "--quiet", "--out", cu,
                          "--set", 'output.interval="0.05 us"')
 check(code == 0, f"the Cu/Al run: {code} {err}")
 code, out, err = sph_run("plot", cu)
 check(code == 0, f"sph plot {cu}: {code} {err}")
-pngs = sorted(p.name for p in (cu / "plots").glob("*.png"))
+pngs = sorted(p.name for p in (cu / "plots").glob("cu_al_impact_*.png"))  # (and history.png, if the run wrote one)
 check(len(pngs) == 4 and all(f"_{f}.png" in " ".join(pngs) for f in ("material", "density", "pressure", "velocity")),
       f"four pictures of the last snapshot: {pngs}")
 last = pngs[0].rsplit("_", 1)[0] if pngs else "?"
@@ -142,6 +142,7 @@ check(text.get("sph:field") == "|velocity| [km/s]", f"|v| in km/s: {text.get('sp
 pixels, text = picture(cu / "plots" / f"{last}_material.png", PICTURE_2D)
 check(text.get("sph:legend") == "copper; aluminium", f"the material legend by name: {text.get('sph:legend')}")
 check("sph:colorbar" not in text, "no colour bar for the materials")
+check(int(text.get("sph:failed", "0")) > 0, f"failed particles (80 cycles: tens) drawn as such: {text.get('sph:failed')}")
 if pixels is not None:
     hues = {tuple(np.round(p, 1)) for p in pixels[coloured(pixels)]}
     check(len(hues) >= 2, f"two material colours drawn: {len(hues)}")
@@ -199,10 +200,13 @@ code, out, err = sph_run("run", cube / "cube.toml", "--max-steps", 5, "--quiet",
 check(code == 0, f"the 3D run: {code} {err}")
 code, out, err = sph_run("plot", cube / "run", "--field", "specific_internal_energy")
 check(code == 0, f"sph plot 3D: {code} {err}")
-for png in (cube / "run" / "plots").glob("*.png"):
+cube_pngs = list((cube / "run" / "plots").glob("cube_*.png"))
+check(len(cube_pngs) == 1, f"one 3D picture: {cube_pngs}")
+for png in cube_pngs:
     pixels, text = picture(png, PICTURE_2D)
     colour_bar(png, pixels, text)
     check(text.get("sph:particles") == "512", f"3D: every particle projected ({text.get('sph:particles')})")
+    check(text.get("sph:note", "").startswith("projection along z"), f"3D: the note ({text.get('sph:note')})")
 
 # 5. history.csv
 hist = fresh("history")
