@@ -14,7 +14,8 @@
 5. history.csv (a fixture with impact columns and nan): history.png with the grouped panels;
    a run folder with history.csv and no series draws only it.
 6. Exit 2: no such folder, an unknown field (the message lists the fields), a bad time, a
-   folder that is no run; --field on a folder without snapshots.
+   folder that is no run; --field on a folder without snapshots. Exit 1: a snapshot the
+   series lists that cannot be read (named).
 """
 import os
 import pathlib
@@ -236,6 +237,13 @@ for args, says in ((["plot", work / "no_such_run"], "no such run folder"),
     check(code == 2 and says in err, f"{' '.join(map(str, args))}: exit {code}, {err.strip()}")
 code, out, err = sph_run("plot", cu, "--field", "densty")
 check("density" in err and "velocity_x" in err and "material" in err, f"the fields listed: {err}")
+# a snapshot the series lists but that cannot be read: exit 1, naming it
+broken = fresh("broken")
+shutil.copytree(sod, broken, ignore=shutil.ignore_patterns("plots"))
+last_vtu = sorted(broken.glob("sod_*.vtu"))[-1]
+last_vtu.write_bytes(b"not a vtu")
+code, out, err = sph_run("plot", broken, "--field", "density")
+check(code == 1 and last_vtu.name in err, f"an unreadable snapshot: exit {code}, {err.strip()}")
 
 print("test_plot:", "FAILED " + str(len(failures)) if failures else "all passed")
 sys.exit(1 if failures else 0)
