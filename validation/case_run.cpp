@@ -4,7 +4,18 @@
 
 #include <CLI/CLI.hpp>
 
+#include "src/setup.hpp"
+
 namespace sph::validation {
+
+std::size_t deck_particles(const driver::Deck& deck) {
+  switch (deck.dimension) {
+    case 1: return driver::particles_from_deck<1>(deck).real();
+    case 2: return driver::particles_from_deck<2>(deck).real();
+    case 3: return driver::particles_from_deck<3>(deck).real();
+  }
+  throw std::invalid_argument("deck_particles: dimension " + std::to_string(deck.dimension) + " is not 1, 2 or 3");
+}
 
 std::optional<ReportSetup> report_setup(int argc, char** argv, const ReportDefaults& defaults, int& exit_code) {
   CLI::App app{defaults.description};
@@ -26,7 +37,7 @@ std::optional<ReportSetup> report_setup(int argc, char** argv, const ReportDefau
   omp_set_num_threads(threads);
   std::filesystem::create_directories(out);
   auto deck = driver::load_deck(deck_file, overrides);
-  return ReportSetup{std::move(deck), out, Reference::load(reference)};
+  return ReportSetup{std::move(deck), out, Reference::load(reference), threads};
 }
 
 }  // namespace sph::validation

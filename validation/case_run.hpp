@@ -34,6 +34,9 @@ inline Arrays2D arrays_of(const physics::Particles<2>& p) {
   return a;
 }
 
+/// The real particles the deck lays (laid once here; for a report's figures' provenance).
+std::size_t deck_particles(const driver::Deck& deck);
+
 /// The command line every case report takes:
 ///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...] [--reference FILE]
 /// It loads the deck and the case's reference numbers, sets the thread count
@@ -42,6 +45,7 @@ struct ReportSetup {
   driver::Deck deck;
   std::filesystem::path out;
   Reference reference;  ///< the case's reference.toml
+  int threads = 2;
 };
 
 /// A report's own on/off switch, e.g. --tension-study.

@@ -13,6 +13,8 @@ namespace sph::validation {
 /// if a signal ended it). Throws std::runtime_error if it cannot be started.
 /// Flushes stdout first, so the child's output follows the caller's.
 int run_program(const std::vector<std::string>& argv);
+/// The same, the program's stdout collected into `output`.
+int run_program(const std::vector<std::string>& argv, std::string& output);
 
 /// The Python that has matplotlib (Debian's python3-matplotlib): /usr/bin/python3.
 const char* plot_python();

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 #include "validation/table.hpp"
@@ -198,6 +199,54 @@ TEST_CASE("a program gets its arguments as written, without a shell", "[validati
   CHECK_FALSE(fs::exists(pwned));  // no shell ran $(...)
   CHECK(run_program({plot_python(), "-c", "import sys; sys.exit(3)"}) == 3);
   CHECK_THROWS_AS(run_program({"/nonexistent/program"}), std::runtime_error);
+}
+
+TEST_CASE("a program's stdout is collected whole", "[validation][plot]") {
+  std::string output;
+  // 10 000 bytes: more than one pipe read
+  CHECK(run_program({plot_python(), "-c", "import sys; sys.stdout.write('x' * 10000); sys.exit(4)"}, output) == 4);
+  CHECK(output == std::string(10000, 'x'));
+  CHECK_THROWS_AS(run_program({"/nonexistent/program"}, output), std::runtime_error);
+}
+
+TEST_CASE("a report's figures are written as figures.json with targets, pass/fail and provenance",
+          "[validation][report]") {
+  Scratch scratch;
+  const auto ref = Reference::parse(
+      "schema = 1\n[case]\nname = \"demo\"\ntitle = \"A \\\"quoted\\\" case\"\ndecks = []\n", "demo.toml");
+  Figures figures(ref, "demo.png", "Fig. 9");
+  const auto within = Figure::against("density", 16.8, "1", 16.0, "exact").within_percent(10);
+  CHECK(within.error == Approx(5.0));
+  CHECK(within.pass == true);
+  figures.add(within);
+  const auto outside = Figure::against("radius", 0.21, "1", 0.2, "exact").within_percent(3);
+  CHECK(outside.pass == false);
+  figures.add(outside);
+  figures.add(Figure::in_range("width", 7, "particles", 6, 8, "paper"));
+  CHECK(Figure::in_range("width", 9, "particles", 6, 8, "paper").pass == false);
+  CHECK(Figure::measurement("order", 0.95, "1").at_least(0.9, "issue 15").pass == true);
+  CHECK(Figure::measurement("L1", 0.005, "1").at_most(0.004, "issue 15").pass == false);
+  // no fit: the measured value is none, so the figure cannot pass its target
+  CHECK(Figure::against("rate", Figure::none, "1/s", 6.6, "theory").within_percent(20).pass == false);
+  figures.add(Figure::against("shock", 0.7, "1", 0.69, "exact").error_as(-0.5, "% of travel"));
+  figures.write(scratch.dir, {"/some/where/demo.toml"}, 400, 2);
+  const std::string json = read(scratch.dir / "figures.json");
+  CHECK(json.find("\"case\": \"demo\"") != std::string::npos);
+  CHECK(json.find("\"title\": \"A \\\"quoted\\\" case\"") != std::string::npos);
+  CHECK(json.find("\"picture\": \"demo.png\"") != std::string::npos);
+  CHECK(json.find("\"paper_figure\": \"Fig. 9\"") != std::string::npos);
+  CHECK(json.find("\"decks\": \"demo.toml\"") != std::string::npos);
+  CHECK(json.find("\"particles\": 400") != std::string::npos);
+  CHECK(json.find("\"wall_seconds\": ") != std::string::npos);
+  CHECK(json.find("\"source\": ") != std::string::npos);
+  CHECK(json.find("\"pass\": true") != std::string::npos);
+  CHECK(json.find("\"pass\": false") != std::string::npos);
+  CHECK(json.find("\"reference_range\": [6, 8]") != std::string::npos);
+  CHECK(json.find("\"error_unit\": \"% of travel\"") != std::string::npos);
+  CHECK(json.find("\"target\": \"|error| <= 10 %\"") != std::string::npos);
+  // a name twice would lose a figure in the object keyed by names
+  figures.add(Figure::measurement("density", 1, "1"));
+  CHECK_THROWS_AS(figures.write(scratch.dir, {}, 0, 1), std::invalid_argument);
 }
 
 TEST_CASE("a plot script draws a title with quotes, $ and spaces", "[validation][plot]") {

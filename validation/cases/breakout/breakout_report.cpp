@@ -13,6 +13,7 @@
 
 #include "validation/case_run.hpp"
 #include "validation/cases/breakout/breakout_case.hpp"
+#include "validation/figures.hpp"
 #include "validation/table.hpp"
 
 int main(int argc, char** argv) {
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     const auto& ref = setup->reference;
     const fs::path out = setup->out;
     const double tolerance = ref.value("tolerance.free_surface_velocity", "bound", "1");
+    Figures figures(ref, "breakout.png", "");
 
     enum class Spall { deck, instant, none };
     struct Variant {
@@ -55,6 +57,11 @@ int main(int argc, char** argv) {
       const auto r = measure_breakout(d, {}, profile ? out / ("profile_" + v.file + ".csv") : fs::path{}, 2);
       if (v.spall == Spall::deck) first = r;
       const double u = r.exact.free_surface_velocity;
+      auto rear = Figure::against("free-surface velocity (rear particle), " + v.file, r.rear_velocity, "m/s", u, "exact");
+      // the requirement is the deck's; the instant and hydro-only runs show what it guards against
+      if (v.spall == Spall::deck) rear.within_percent(100 * tolerance);
+      figures.add(rear);
+      figures.add(Figure::against("free-surface velocity (last rows), " + v.file, r.rows_velocity, "m/s", u, "exact"));
       t.row({v.name, fixed(r.rear_velocity, 1), percent_change(r.rear_velocity, u, 2), fixed(r.rows_velocity, 1),
              percent_change(r.rows_velocity, u, 2),
              format("%.2f (%s)", r.shocked_pressure * 1e-9,
@@ -103,6 +110,7 @@ int main(int argc, char** argv) {
               hc + ":t_us:rear_velocity:rear particle (hydro-only):b-", "--curve",
               hc + ":t_us:rows_velocity:last rows (hydro-only):c--", "--curve", dc + ":t_us:exact:exact u_fs:k:",  //
               "--xlabel", "t [us]", "--ylabel", "velocity [m/s]", "--title", "Target rear surface after breakout"});
+    figures.write(out, {deck.file.string()}, deck_particles(deck), setup->threads);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "breakout_report: " << e.what() << "\n";

@@ -7,10 +7,12 @@
 //   explosion_report [DECK] [--out reports/explosion] [--threads 2] [--set k=v ...] [--reference FILE]
 #include <cstdio>
 #include <fstream>
+#include <cmath>
 #include <iostream>
 
 #include "validation/case_run.hpp"
 #include "validation/cases/explosion/explosion_case.hpp"
+#include "validation/figures.hpp"
 #include "validation/table.hpp"
 
 int main(int argc, char** argv) {
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
     if (!setup) return exit_code;
     const auto& deck = setup->deck;
     const fs::path out = setup->out;
+    Figures figures(setup->reference, "density_1ms.png", "Figs. 5-7");
     // Fig. 5's times; the measurements at the first of them, then every
     // 0.2e-3 until before the shock reaches the wall at r = 1
     const auto& figure_times = setup->reference.series("figure_times", "paper", "s");
@@ -51,6 +54,13 @@ int main(int argc, char** argv) {
     std::ofstream csv(out / "shock_radius.csv");
     csv << "t_ms,sedov,half_rise,peak,roundness\n";
     for (const auto& s : h.samples) {
+      // the headline figures: at Figs. 6-7's t = 1e-3 and at the last time before the shock meets the wall
+      if (std::abs(s.t - 1e-3) < 1e-9 || &s == &h.samples.back()) {
+        const std::string at = format("t = %.3g", s.t);
+        figures.add(Figure::against("shock radius (half-rise), " + at, s.half_rise.mean, "1", s.exact_radius,
+                                    "exact"));
+        figures.add(Figure::measurement("roundness (max-min)/mean, " + at, s.half_rise.spread, "1"));
+      }
       radii.row({general(s.t, 4), fixed(s.exact_radius, 4), fixed(s.half_rise.mean, 4),
                  percent_change(s.half_rise.mean, s.exact_radius), fixed(s.peak.mean, 4),
                  percent_change(s.peak.mean, s.exact_radius), fixed(s.half_rise.spread, 3),
@@ -92,6 +102,7 @@ int main(int argc, char** argv) {
       run_plot("plot_particles.py", {(out / (stem + ".csv")).string(), (out / (stem + ".png")).string(), "--color",
                                      "density", "--title", stem});
     }
+    figures.write(out, {deck.file.string()}, deck_particles(deck), setup->threads);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "explosion_report: " << e.what() << "\n";

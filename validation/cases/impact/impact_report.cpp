@@ -20,6 +20,7 @@
 
 #include "validation/case_run.hpp"
 #include "validation/cases/impact/impact_case.hpp"
+#include "validation/figures.hpp"
 #include "validation/table.hpp"
 
 namespace {
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
     std::vector<double> times = deck.output_times;
     if (times.empty()) times.push_back(deck.end_time);
     std::sort(times.begin(), times.end());
+    Figures figures(ref, "", "");
 
     const auto h = measure_impact(deck, times, out);
     const auto& g = h.geometry;
@@ -175,6 +177,8 @@ int main(int argc, char** argv) {
     }
 
     if (zinc) {
+      // Figs. 9 and 11 are the cloud at Table 2's first time
+      figures.set_picture(format("particles_%.4gus.png", h.samples.front().t * 1e6), "Figs. 9-11, Tables 2-4");
       md << "\n## Against the experiment (T4-1554, Table 2) and the paper's SPH (Tables 3-4)\n\n"
             "Percentages are against the experiment. The paper's starred values are 'at the cone vertex'.\n\n";
       Table lengths({"t [us]", "experiment length [mm]", "this run: extreme", "this run: cone vertex",
@@ -193,6 +197,12 @@ int main(int argc, char** argv) {
                      fixed(r->coarse_vertex, 2) + pct(r->coarse_vertex, r->length),
                      fixed(r->fine_extreme, 2) + pct(r->fine_extreme, r->length),
                      fixed(r->fine_vertex, 2) + pct(r->fine_vertex, r->length)});
+        const std::string at = format(", t = %.3g us", s.t * 1e6);
+        figures.add(Figure::against("cloud length (extreme)" + at, le, "mm", r->length, "experiment"));
+        figures.add(Figure::against("cloud length (cone vertex)" + at, lv, "mm", r->length, "experiment"));
+        if (std::isfinite(r->velocity))
+          figures.add(Figure::against("front velocity (extreme)" + at, s.cloud.velocity_extreme / 1e3, "km/s",
+                                      r->velocity, "experiment"));
         const double ve = s.cloud.velocity_extreme / 1e3, vs = s.velocity_vertex.velocity / 1e3, vf = fd[k] / 1e3,
                      vq = s.cloud.velocity_robust.velocity / 1e3;
         velocities.row({general(s.t * 1e6, 4), num(r->velocity), num(ve) + pct(ve, r->velocity),
@@ -204,12 +214,22 @@ int main(int argc, char** argv) {
       const double hole = h.samples.back().hole.width * 1e3;
       const double hole_experiment = ref.value("zn_rod.hole_diameter", "experiment", "mm");
       const double hole_paper = ref.value("zn_rod.hole_diameter", "paper", "mm");
+      figures.add(Figure::against(format("hole diameter, t = %.3g us", h.samples.back().t * 1e6), hole, "mm",
+                                  hole_experiment, "experiment"));
       md << format("\nHole in the plate at %.4g us: %.2f mm%s; experiment and CTH %g mm, the paper's SPH %.3f mm%s.\n",
                    h.samples.back().t * 1e6, hole, pct(hole, hole_experiment).c_str(), hole_experiment, hole_paper,
                    pct(hole_paper, hole_experiment).c_str());
     } else {
       const auto front = ref.range("cu_al.cloud_front", "estimate", "mm");
       const auto bulk = ref.range("cu_al.copper_bulk", "estimate", "mm");
+      const auto& s = h.samples.back();
+      const std::string at = format(", t = %.3g us", s.t * 1e6);
+      figures.set_picture(format("particles_%.4gus.png", s.t * 1e6), "Fig. 8");
+      figures.add(Figure::in_range("cloud length (extreme)" + at, s.cloud.length_extreme * 1e3, "mm", front.first,
+                                   front.second, "estimate"));
+      figures.add(Figure::measurement("front velocity (extreme)" + at, s.cloud.velocity_extreme / 1e3, "km/s"));
+      figures.add(Figure::measurement("cloud width (extreme)" + at, s.cloud.lateral.width * 1e3, "mm"));
+      figures.add(Figure::measurement("hole diameter" + at, s.hole.width * 1e3, "mm"));
       md << format("\nNo published cloud dimensions were found for this shot (shared/reference/validation-notes.md §5); "
                    "the 1D impedance-match estimates there put the cloud front at roughly %s mm and the bulk of the "
                    "copper %s mm beyond the rear face at %g us (crude bounds, not measurements). The paper took %g "
@@ -266,6 +286,8 @@ int main(int argc, char** argv) {
       }
       md << study.markdown() << "\n" << pictures_md << "\n";
     }
+    md.close();
+    figures.write(out, {deck.file.string()}, particles, setup->threads);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "impact_report: " << e.what() << "\n";

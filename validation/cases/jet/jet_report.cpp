@@ -15,6 +15,7 @@
 
 #include "validation/case_run.hpp"
 #include "validation/cases/jet/jet_case.hpp"
+#include "validation/figures.hpp"
 #include "validation/table.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     const auto& deck = setup->deck;
     const auto& ref = setup->reference;
     const fs::path out = setup->out;
+    Figures figures(ref, "jet_velocity.png", "Fig. 4");
     const double paper_peak = ref.value("jet_velocity.peak", "paper", "m/s");
     const double paper_theory = ref.value("jet_velocity.theory", "paper", "m/s");
 
@@ -46,6 +48,9 @@ int main(int argc, char** argv) {
     const double V = h.theory.V_jet;
     const std::string theory = format("U cot(alpha/2) = %.0f m/s", V);
 
+    figures.add(Figure::against("peak jet velocity", f.peak, "m/s", paper_peak, "paper"));
+    figures.add(Figure::against("late-time jet tip velocity", f.late_max, "m/s", V, "theory"));
+    figures.add(Figure::against("late-time jet velocity (median)", f.late_median, "m/s", V, "theory"));
     Table t({"figure", "measured", "reference", "difference"});
     t.row({"peak jet velocity (max over jet particles and time)",
            format("%.0f m/s at %.1f us", f.peak, f.peak_time * 1e6), format("paper %g m/s", paper_peak),
@@ -88,6 +93,7 @@ int main(int argc, char** argv) {
     for (const std::string pic : {"particles_04us", "particles_08us", "particles_14us"})
       run_plot("plot_particles.py", {(out / (pic + ".csv")).string(), (out / (pic + ".png")).string(), "--color", "vx",
                                      "--scale", "1e3", "--unit", "mm", "--size", "4", "--title", pic});
+    figures.write(out, {deck.file.string()}, deck_particles(deck), setup->threads);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "jet_report: " << e.what() << "\n";

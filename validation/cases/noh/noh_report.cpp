@@ -20,6 +20,8 @@
 #include <CLI/CLI.hpp>
 
 #include "validation/cases/noh/noh_case.hpp"
+#include "validation/case_run.hpp"
+#include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 #include "validation/scheme_report_options.hpp"
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const auto ref = Reference::load(o.reference);
+    Figures figures(ref, "noh.png", "");
     const auto schemes = select_schemes(load_schemes(o.schemes_file), o.names);
     const auto& wv = ref.series("windows.report", "bound", "1");
     const NohWindows windows{wv.at(0), wv.at(1), wv.at(2), wv.at(3), wv.at(4)};
@@ -74,6 +77,10 @@ int main(int argc, char** argv) {
              general(m.centre_e, 4), general(n.problem.post_shock_energy(), 3), scientific(m.l1_rho, 3),
              scientific((n.energy_end - n.energy_start) / n.energy_start, 1), std::to_string(n.steps),
              fixed(seconds, 1)});
+      figures.add(Figure::against("post-shock density, " + scheme.name, m.plateau, "1", rho_s, "exact")
+                      .within_percent(100 * tol_rho));
+      figures.add(Figure::against("shock radius, " + scheme.name, m.shock_radius, "1", r_s, "exact")
+                      .within_percent(100 * tol_r));
       const bool ok = std::abs(m.plateau / rho_s - 1) <= tol_rho && std::abs(m.shock_radius / r_s - 1) <= tol_r;
       notes += format(
           "- %s: %s the issue's tolerances; %zu particles in the plateau ring, %zu at the centre; "
@@ -103,7 +110,8 @@ int main(int argc, char** argv) {
        << notes << "\n![rho(r) of every particle against the exact solution](noh.png)\n";
     md.close();
     if (exact_written) run_plot("plot_curves.py", plot);
-    std::printf("wrote %s/report.md\n", o.out.c_str());
+    figures.write(o.out, {o.deck}, deck_particles(sph::driver::load_deck(o.deck, o.overrides)), o.threads);
+    std::printf("wrote %s/report.md and %s/figures.json\n", o.out.c_str(), o.out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "noh_report: " << e.what() << "\n";

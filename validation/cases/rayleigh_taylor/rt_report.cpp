@@ -9,6 +9,7 @@
 
 #include "validation/case_run.hpp"
 #include "validation/cases/rayleigh_taylor/rt_case.hpp"
+#include "validation/figures.hpp"
 #include "validation/table.hpp"
 
 int main(int argc, char** argv) {
@@ -28,7 +29,11 @@ int main(int argc, char** argv) {
     std::vector<double> pictures;
     for (double t : {0.0, 0.2, 0.3, 0.4})
       if (t <= deck.end_time * (1 + 1e-12)) pictures.push_back(t);
+    // the gallery shows the last picture (the paper's Fig. 2 is the interface's development)
+    Figures figures(ref, format("particles_%.3gs.png", pictures.empty() ? 0.0 : pictures.back()), "Fig. 2");
     const auto h = measure_rt(deck, 0.01, pictures, out);
+    figures.add(Figure::against("linear growth rate", h.fitted ? h.fit.sigma : Figure::none, "1/s", h.sigma_theory,
+                                "theory"));
 
     std::ofstream md(out / "report.md");
     const double A = (h.rho_heavy - h.rho_light) / (h.rho_heavy + h.rho_light);
@@ -93,6 +98,7 @@ int main(int argc, char** argv) {
       md << "![" << stem << "](" << stem << ".png) ";
     }
     md << "\n";
+    figures.write(out, {deck.file.string()}, deck_particles(deck), setup->threads);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "rt_report: " << e.what() << "\n";

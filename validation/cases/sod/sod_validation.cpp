@@ -11,6 +11,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "validation/case_run.hpp"
+#include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 #include "validation/sod.hpp"
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     namespace fs = std::filesystem;
     const auto deck = sph::driver::load_deck(deck_file, overrides);
     const auto ref = Reference::load(reference);
+    Figures figures(ref, "sod.png", "Fig. 1");
     sph::driver::RunOptions options;
     options.threads = threads;
     omp_set_num_threads(threads);
@@ -62,11 +65,14 @@ int main(int argc, char** argv) {
       const double recorded = ref.value("l1_error." + name, "measured", "1");
       t.row({name, scientific(value, 3), scientific(recorded, 3), scientific(margin * recorded, 3),
              scientific(ref.value("l1_error." + name, "literature", "1"), 3)});
+      figures.add(Figure::against("L1 " + name + " (against the exact solution)", value, "1", recorded, "recorded")
+                      .at_most(margin * recorded, "the test's bound"));
     }
     std::printf("against %s:\n%s", ref.file().c_str(), t.markdown().c_str());
     run_plot("plot_sod.py", {profile.string(), png.string(), "--exact", exact.string(), "--time",
                              std::to_string(r.time), "--label", "SPH", "--title", deck.title});
-    std::printf("wrote %s, %s, %s\n", profile.c_str(), exact.c_str(), png.c_str());
+    figures.write(out, {deck_file}, deck_particles(deck), threads);
+    std::printf("wrote %s, %s, %s, %s/figures.json\n", profile.c_str(), exact.c_str(), png.c_str(), out.c_str());
     return 0;
   } catch (const sph::driver::DeckError& e) {
     std::cerr << "sod_validation: bad deck: " << e.what() << "\n";

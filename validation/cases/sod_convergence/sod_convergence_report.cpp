@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "validation/cases/sod_convergence/sod_convergence.hpp"
+#include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 #include "validation/scheme_report_options.hpp"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const auto ref = Reference::load(o.reference);
+    Figures figures(ref, "convergence.png", "");
     const auto schemes = select_schemes(load_schemes(o.schemes_file), o.names);
     std::vector<int> resolutions;
     for (double n : ref.series("resolutions", "issue", "particles")) resolutions.push_back(static_cast<int>(n));
@@ -80,6 +82,14 @@ int main(int argc, char** argv) {
                     p.errors.p);
       }
       t.row({"least-squares fit", "", "", "", fixed(s.fit_rho, 2), fixed(s.fit_u, 2), fixed(s.fit_p, 2), "", ""});
+      for (const auto& p : s.points) {
+        auto f = Figure::measurement(format("L1 rho, %s, %d", scheme.name.c_str(), p.n), p.errors.rho, "1");
+        f.reference_what = "exact";  // the error is against the exact solution
+        if (p.n == 400) f.at_most(l1_target, "issue 15");
+        figures.add(f);
+      }
+      figures.add(Figure::measurement("order of L1 rho (fit), " + scheme.name, s.fit_rho, "1")
+                      .at_least(order_target, "issue 15"));
       md << t.markdown();
       double l1_400 = NAN;
       for (const auto& p : s.points)
@@ -100,6 +110,8 @@ int main(int argc, char** argv) {
     md.close();
     csv.close();
     run_plot("plot_curves.py", plot);
+    // particles: the finest resolution's, in [0, 1]
+    figures.write(o.out, {o.deck}, resolutions.empty() ? 0 : static_cast<std::size_t>(resolutions.back()), o.threads);
     std::printf("wrote %s/report.md and %s/convergence.png\n", o.out.c_str(), o.out.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -17,6 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include "validation/cases/sod_runs/sod_runs.hpp"
+#include "validation/case_run.hpp"
+#include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 #include "validation/sod.hpp"
@@ -36,6 +38,9 @@ int main(int argc, char** argv) {
   const auto variants = paper_sod_variants();
   try {
     const auto ref = Reference::load(reference);
+    Figures figures(ref, "sod_runs.png", "Fig. 1");
+    std::vector<std::string> decks;
+    std::size_t particles = 0;
     const auto shock_paper = ref.range("shock_width", "paper", "particles");
     const auto contact_paper = ref.range("contact_width", "paper", "particles");
     const std::string shock_text = range_text(shock_paper.first, shock_paper.second),
@@ -54,6 +59,15 @@ int main(int argc, char** argv) {
       options.no_output = true;
       options.out = fs::path(out) / v.name;
       const auto r = run_sod(deck, options);
+      if (std::find(decks.begin(), decks.end(), v.deck) == decks.end()) decks.push_back(v.deck);
+      particles = std::max(particles, deck_particles(deck));
+      if (v.in_paper) {
+        auto width = [](const TransitionWidth& w) { return w.found ? static_cast<double>(w.particles) : Figure::none; };
+        figures.add(Figure::in_range("shock width, " + v.label, width(r.shock), "particles", shock_paper.first,
+                                     shock_paper.second, "paper"));
+        figures.add(Figure::in_range("contact width, " + v.label, width(r.contact), "particles", contact_paper.first,
+                                     contact_paper.second, "paper"));
+      }
       const fs::path csv = fs::path(out) / (v.name + ".csv");
       write_profile_csv(csv, r.x, r.rho, r.u, r.p, r.e, r.exact, r.time);
       if (table.rows() == 0) {
@@ -101,7 +115,8 @@ int main(int argc, char** argv) {
        << "![velocity, pressure and density against the exact solution](sod_runs.png)\n";
     md.close();
     run_plot("plot_sod.py", plot);
-    std::printf("wrote %s/report.md and %s/sod_runs.png\n", out.c_str(), out.c_str());
+    figures.write(out, decks, particles, threads);
+    std::printf("wrote %s/report.md, %s/sod_runs.png and %s/figures.json\n", out.c_str(), out.c_str(), out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "sod_report: " << e.what() << "\n";

@@ -19,6 +19,8 @@
 #include <CLI/CLI.hpp>
 
 #include "validation/cases/strong_shock/strong_shock_case.hpp"
+#include "validation/case_run.hpp"
+#include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 #include "validation/scheme_report_options.hpp"
@@ -34,13 +36,15 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const auto ref = Reference::load(o.reference);
+    Figures figures(ref, "strong_shock_shell.png", "");
     const auto schemes = select_schemes(load_schemes(o.schemes_file), o.names);
     const double inset = ref.value("shell.inset", "bound", "1");
     const double tol_rho = ref.value("shell.density", "issue", "1"), tol_p = ref.value("shell.pressure", "issue", "1"),
                  tol_shock = ref.value("shock_position", "issue", "1");
     fs::create_directories(o.out);
     omp_set_num_threads(o.threads);
-    const auto exact = riemann_problem_of(sph::driver::load_deck(o.deck, o.overrides));
+    const auto base = sph::driver::load_deck(o.deck, o.overrides);
+    const auto exact = riemann_problem_of(base);
     Table star({"quantity", "this code's exact solver", "Toro (3rd ed.) §4.3.3"});
     const auto toro = ref.series("star_state", "literature", "1");
     star.row({"p*", general(exact.p_star(), 7), general(toro.at(0), 7)});
@@ -84,6 +88,13 @@ int main(int argc, char** argv) {
              fixed(m.shock_exact, 4), format("%+.2f %%", 100 * m.shock_error), scientific(r.errors.rho, 3),
              scientific(r.errors.u, 3), scientific(r.errors.p, 3),
              scientific((r.energy_end - r.energy_start) / r.energy_start, 1), std::to_string(r.steps)});
+      figures.add(Figure::against("shell density, " + scheme.name, m.rho, "1", r.exact.rho_star_right(), "exact")
+                      .within_percent(100 * tol_rho));
+      figures.add(Figure::against("shell pressure, " + scheme.name, m.p, "1", r.exact.p_star(), "exact")
+                      .within_percent(100 * tol_p));
+      figures.add(Figure::against("shock position, " + scheme.name, m.shock, "1", m.shock_exact, "exact")
+                      .error_as(100 * m.shock_error, "% of travel")
+                      .within_percent(100 * tol_shock));
       const bool ok = std::abs(m.rho / r.exact.rho_star_right() - 1) <= tol_rho &&
                       std::abs(m.p / r.exact.p_star() - 1) <= tol_p && std::abs(m.shock_error) <= tol_shock;
       notes += format("- %s: %s the issue's tolerances; %zu particles in the shell window [%.4f, %.4f].\n",
@@ -115,7 +126,8 @@ int main(int argc, char** argv) {
       run_plot("plot_sod.py", plot);
       run_plot("plot_sod.py", zoom);
     }
-    std::printf("wrote %s/report.md\n", o.out.c_str());
+    figures.write(o.out, {o.deck}, deck_particles(base), o.threads);
+    std::printf("wrote %s/report.md and %s/figures.json\n", o.out.c_str(), o.out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "strong_shock_report: " << e.what() << "\n";
