@@ -23,12 +23,14 @@ target_include_directories(sph_validation PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The reports' tools: Markdown tables and number formats (table), the cases'
 # reference files (reference), plot scripts run with an argument vector and no
-# shell (plot, under the Python that has matplotlib).
-add_library(sph_report STATIC table.cpp reference.cpp plot.cpp)
+# shell (plot, under the Python that has matplotlib), the headline figures as
+# figures.json for the README's generated table (figures, via output's JSON writer).
+add_library(sph_report STATIC table.cpp reference.cpp plot.cpp figures.cpp)
 target_include_directories(sph_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_report PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(sph_report PUBLIC sph_output PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(sph_report PRIVATE SPH_PYTHON="/usr/bin/python3"
-                                              SPH_PLOT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+                                              SPH_PLOT_SCRIPT_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                              SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # What several cases share on top of the driver: the reports' command line
 # (case_run), the Sod runs (sod: the sod, sod_runs, sod_convergence and
@@ -56,6 +58,24 @@ if(BUILD_TESTING)
   target_link_libraries(test_validation PRIVATE sph_validation sph_report sph_physics sph_catch_main)
   target_compile_definitions(test_validation PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(test_validation EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS validation)
+
+  # README.md's validation table and gallery against the committed snapshots
+  # docs/figures/*.json (docs/generate_readme.py): fails, naming the command
+  # that refreshes them, when README.md differs or a case has no snapshot.
+  add_test(NAME "README's generated validation table and gallery are up to date"
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/generate_readme.py --check)
+  # ... and the check itself fails on a README whose table was edited by hand
+  file(READ ${PROJECT_SOURCE_DIR}/README.md readme_text)
+  string(REPLACE "<!-- BEGIN GENERATED: validation-table -->"
+                 "<!-- BEGIN GENERATED: validation-table -->\n| hand-edited | row |" readme_text "${readme_text}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/README_hand_edited.md "${readme_text}")
+  add_test(NAME "README check fails on a hand-edited generated block"
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/generate_readme.py --check
+                   --readme ${CMAKE_CURRENT_BINARY_DIR}/README_hand_edited.md)
+  set_tests_properties("README's generated validation table and gallery are up to date"
+                       "README check fails on a hand-edited generated block" PROPERTIES LABELS validation)
+  set_tests_properties("README check fails on a hand-edited generated block" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "README_hand_edited.md: the generated blocks differ")
 endif()
 
 include(cmake/sph_validation_case.cmake)
