@@ -181,11 +181,13 @@ def gallery(snapshots):
             if not s["picture"]:
                 continue
             headline = ""
-            for name, v in s["figures"].items():
+            # the report's headline; snapshots written before it named one: the first figure
+            name = s.get("headline", next(iter(s["figures"]), ""))
+            if name in s["figures"]:
+                v = s["figures"][name]
                 headline = f"{name}: {number(v['measured'])}{unit_text(v['unit'])}"
                 if error_text(v):
                     headline += f" ({error_text(v)} against {v.get('reference_what', 'the reference')})"
-                break
             image = f'<img src="docs/gallery/{run}.png" width="320" alt="{run}">'
             lines.append(
                 "| "

@@ -62,19 +62,19 @@ if(BUILD_TESTING)
   # README.md's validation table and gallery against the committed snapshots
   # docs/figures/*.json (docs/generate_readme.py): fails, naming the command
   # that refreshes them, when README.md differs or a case has no snapshot.
-  add_test(NAME "README's generated validation table and gallery are up to date"
+  add_test(NAME readme_generated_up_to_date
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/generate_readme.py --check)
   # ... and the check itself fails on a README whose table was edited by hand
   file(READ ${PROJECT_SOURCE_DIR}/README.md readme_text)
   string(REPLACE "<!-- BEGIN GENERATED: validation-table -->"
                  "<!-- BEGIN GENERATED: validation-table -->\n| hand-edited | row |" readme_text "${readme_text}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/README_hand_edited.md "${readme_text}")
-  add_test(NAME "README check fails on a hand-edited generated block"
+  add_test(NAME readme_check_detects_hand_edits
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/generate_readme.py --check
                    --readme ${CMAKE_CURRENT_BINARY_DIR}/README_hand_edited.md)
-  set_tests_properties("README's generated validation table and gallery are up to date"
-                       "README check fails on a hand-edited generated block" PROPERTIES LABELS validation)
-  set_tests_properties("README check fails on a hand-edited generated block" PROPERTIES
+  set_tests_properties(readme_generated_up_to_date
+                       readme_check_detects_hand_edits PROPERTIES LABELS validation)
+  set_tests_properties(readme_check_detects_hand_edits PROPERTIES
                        PASS_REGULAR_EXPRESSION "README_hand_edited.md: the generated blocks differ")
 endif()
 

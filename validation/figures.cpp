@@ -26,9 +26,13 @@ Figure Figure::in_range(std::string name, double measured, std::string unit, dou
   Figure f;
   f.name = std::move(name), f.measured = measured, f.unit = std::move(unit), f.reference_lo = lo, f.reference_hi = hi;
   f.reference_what = std::move(what);
-  f.target = "in the range";
-  f.pass = std::isfinite(measured) && measured >= lo && measured <= hi;
   return f;
+}
+
+Figure& Figure::within_range() {
+  target = "in the range";
+  pass = std::isfinite(measured) && measured >= reference_lo && measured <= reference_hi;
+  return *this;
 }
 
 Figure Figure::measurement(std::string name, double measured, std::string unit) {
@@ -119,12 +123,16 @@ void Figures::write(const std::filesystem::path& dir, const std::vector<std::str
     figures.set(f.name, std::move(o));
   }
 
+  const std::string headline =
+      figures.contains(headline_) ? headline_ : figures_.empty() ? std::string() : figures_.front().name;
+
   JsonObject root;
   root.set("schema", 1);
   root.set("case", case_name_);
   root.set("title", title_);
   root.set("picture", picture_);
   root.set("paper_figure", paper_figure_);
+  root.set("headline", headline);
   root.set("provenance", std::move(provenance));
   root.set("figures", std::move(figures));
   output::write_json_atomically(dir / "figures.json", root);

@@ -40,11 +40,13 @@ struct Figure {
 
   /// measured against a reference value; error = 100 (measured/reference - 1) %.
   static Figure against(std::string name, double measured, std::string unit, double reference, std::string what);
-  /// measured against a reference range [lo, hi]; error: none, target "in the range".
+  /// measured beside a reference range [lo, hi] (no error; within_range() makes it a target).
   static Figure in_range(std::string name, double measured, std::string unit, double lo, double hi, std::string what);
   /// a number without a reference (an observed order, a roundness).
   static Figure measurement(std::string name, double measured, std::string unit);
 
+  /// target lo <= measured <= hi.
+  Figure& within_range();
   /// target |error| <= tolerance_percent % (pass when the error is finite and within it).
   Figure& within_percent(double tolerance_percent);
   /// target measured <= bound / >= bound (bound in the figure's unit; `why` names it, e.g. "issue 15").
@@ -65,13 +67,16 @@ class Figures {
   void set_picture(std::string picture, std::string paper_figure) {
     picture_ = std::move(picture), paper_figure_ = std::move(paper_figure);
   }
+  /// The figure the gallery shows beside the picture; the first added when
+  /// none is set or it was not measured (a scheme not run, say).
+  void set_headline(std::string name) { headline_ = std::move(name); }
   /// Writes DIR/figures.json (whole or not at all); wall seconds since construction.
   void write(const std::filesystem::path& dir, const std::vector<std::string>& decks, std::size_t particles,
              int threads) const;
   const std::vector<Figure>& figures() const { return figures_; }
 
  private:
-  std::string case_name_, title_, picture_, paper_figure_;
+  std::string case_name_, title_, picture_, paper_figure_, headline_;
   std::chrono::steady_clock::time_point start_;
   std::vector<Figure> figures_;
 };

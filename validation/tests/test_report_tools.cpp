@@ -222,8 +222,12 @@ TEST_CASE("a report's figures are written as figures.json with targets, pass/fai
   const auto outside = Figure::against("radius", 0.21, "1", 0.2, "exact").within_percent(3);
   CHECK(outside.pass == false);
   figures.add(outside);
-  figures.add(Figure::in_range("width", 7, "particles", 6, 8, "paper"));
-  CHECK(Figure::in_range("width", 9, "particles", 6, 8, "paper").pass == false);
+  const auto width = Figure::in_range("width", 7, "particles", 6, 8, "paper");
+  CHECK_FALSE(width.pass.has_value());  // a range beside the figure is no target unless asked
+  CHECK(Figure::in_range("width", 7, "particles", 6, 8, "paper").within_range().pass == true);
+  CHECK(Figure::in_range("width", 9, "particles", 6, 8, "paper").within_range().pass == false);
+  figures.add(width);
+  figures.set_headline("radius");
   CHECK(Figure::measurement("order", 0.95, "1").at_least(0.9, "issue 15").pass == true);
   CHECK(Figure::measurement("L1", 0.005, "1").at_most(0.004, "issue 15").pass == false);
   // no fit: the measured value is none, so the figure cannot pass its target
@@ -243,7 +247,11 @@ TEST_CASE("a report's figures are written as figures.json with targets, pass/fai
   CHECK(json.find("\"pass\": false") != std::string::npos);
   CHECK(json.find("\"reference_range\": [6, 8]") != std::string::npos);
   CHECK(json.find("\"error_unit\": \"% of travel\"") != std::string::npos);
+  CHECK(json.find("\"headline\": \"radius\"") != std::string::npos);
   CHECK(json.find("\"target\": \"|error| <= 10 %\"") != std::string::npos);
+  figures.set_headline("no such figure");  // e.g. its scheme not run: the first figure instead
+  figures.write(scratch.dir, {}, 0, 1);
+  CHECK(read(scratch.dir / "figures.json").find("\"headline\": \"density\"") != std::string::npos);
   // a name twice would lose a figure in the object keyed by names
   figures.add(Figure::measurement("density", 1, "1"));
   CHECK_THROWS_AS(figures.write(scratch.dir, {}, 0, 1), std::invalid_argument);

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   try {
     const auto ref = Reference::load(o.reference);
     Figures figures(ref, "noh.png", "");
+    figures.set_headline("post-shock density, summation_density");  // the preset for gas shocks
     const auto schemes = select_schemes(load_schemes(o.schemes_file), o.names);
     const auto& wv = ref.series("windows.report", "bound", "1");
     const NohWindows windows{wv.at(0), wv.at(1), wv.at(2), wv.at(3), wv.at(4)};

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   try {
     const auto ref = Reference::load(o.reference);
     Figures figures(ref, "convergence.png", "");
+    // the gallery's figure: the order of the scheme recommended for gas shocks
+    figures.set_headline("order of L1 rho (fit), summation_density");
     const auto schemes = select_schemes(load_schemes(o.schemes_file), o.names);
     std::vector<int> resolutions;
     for (double n : ref.series("resolutions", "issue", "particles")) resolutions.push_back(static_cast<int>(n));

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
       particles = std::max(particles, deck_particles(deck));
       if (v.in_paper) {
         auto width = [](const TransitionWidth& w) { return w.found ? static_cast<double>(w.particles) : Figure::none; };
+        // beside the paper's ranges, not a target: the paper does not say how it measured (report.md)
         figures.add(Figure::in_range("shock width, " + v.label, width(r.shock), "particles", shock_paper.first,
                                      shock_paper.second, "paper"));
         figures.add(Figure::in_range("contact width, " + v.label, width(r.contact), "particles", contact_paper.first,

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   try {
     const auto ref = Reference::load(o.reference);
     Figures figures(ref, "strong_shock_shell.png", "");
+    figures.set_headline("shock position, summation_density");  // the preset for gas shocks
     const auto schemes = select_schemes(load_schemes(o.schemes_file), o.names);
     const double inset = ref.value("shell.inset", "bound", "1");
     const double tol_rho = ref.value("shell.density", "issue", "1"), tol_p = ref.value("shell.pressure", "issue", "1"),
