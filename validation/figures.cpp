@@ -98,7 +98,8 @@ void Figures::write(const std::filesystem::path& dir, const std::vector<std::str
   provenance.set("source", source_describe());
   // decks as one string: JsonObject holds no arrays of strings
   std::string deck_list;
-  for (const auto& d : decks) deck_list += (deck_list.empty() ? "" : ", ") + std::filesystem::path(d).filename().string();
+  for (const auto& d : decks)
+    deck_list += (deck_list.empty() ? "" : ", ") + std::filesystem::path(d).filename().string();
   provenance.set("decks", deck_list);
   provenance.set("particles", particles);
   provenance.set("threads", threads);
@@ -123,8 +124,9 @@ void Figures::write(const std::filesystem::path& dir, const std::vector<std::str
     figures.set(f.name, std::move(o));
   }
 
-  const std::string headline =
-      figures.contains(headline_) ? headline_ : figures_.empty() ? std::string() : figures_.front().name;
+  const std::string headline = figures.contains(headline_) ? headline_
+                               : figures_.empty()          ? std::string()
+                                                           : figures_.front().name;
 
   JsonObject root;
   root.set("schema", 1);

@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
       const auto r = measure_breakout(d, {}, profile ? out / ("profile_" + v.file + ".csv") : fs::path{}, 2);
       if (v.spall == Spall::deck) first = r;
       const double u = r.exact.free_surface_velocity;
-      auto rear = Figure::against("free-surface velocity (rear particle), " + v.file, r.rear_velocity, "m/s", u, "exact");
+      auto rear = Figure::against("free-surface velocity (rear particle), " + v.file, r.rear_velocity, "m/s", u,
+                                  "exact");
       // the requirement is the deck's; the instant and hydro-only runs show what it guards against
       if (v.spall == Spall::deck) rear.within_percent(100 * tolerance);
       figures.add(rear);

@@ -5,9 +5,9 @@
 // solution (Figs. 6-7); density pictures at the paper's times (Fig. 5,
 // reference.toml).
 //   explosion_report [DECK] [--out reports/explosion] [--threads 2] [--set k=v ...] [--reference FILE]
+#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <cmath>
 #include <iostream>
 
 #include "validation/case_run.hpp"
@@ -57,8 +57,7 @@ int main(int argc, char** argv) {
       // the headline figures: at Figs. 6-7's t = 1e-3 and at the last time before the shock meets the wall
       if (std::abs(s.t - 1e-3) < 1e-9 || &s == &h.samples.back()) {
         const std::string at = format("t = %.3g", s.t);
-        figures.add(Figure::against("shock radius (half-rise), " + at, s.half_rise.mean, "1", s.exact_radius,
-                                    "exact"));
+        figures.add(Figure::against("shock radius (half-rise), " + at, s.half_rise.mean, "1", s.exact_radius, "exact"));
         figures.add(Figure::measurement("roundness (max-min)/mean, " + at, s.half_rise.spread, "1"));
       }
       radii.row({general(s.t, 4), fixed(s.exact_radius, 4), fixed(s.half_rise.mean, 4),

@@ -19,8 +19,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "validation/cases/noh/noh_case.hpp"
 #include "validation/case_run.hpp"
+#include "validation/cases/noh/noh_case.hpp"
 #include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"

@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
     // the gallery shows the last picture (the paper's Fig. 2 is the interface's development)
     Figures figures(ref, format("particles_%.3gs.png", pictures.empty() ? 0.0 : pictures.back()), "Fig. 2");
     const auto h = measure_rt(deck, 0.01, pictures, out);
-    figures.add(Figure::against("linear growth rate", h.fitted ? h.fit.sigma : Figure::none, "1/s", h.sigma_theory,
-                                "theory"));
+    figures.add(
+        Figure::against("linear growth rate", h.fitted ? h.fit.sigma : Figure::none, "1/s", h.sigma_theory, "theory"));
 
     std::ofstream md(out / "report.md");
     const double A = (h.rho_heavy - h.rho_light) / (h.rho_heavy + h.rho_light);

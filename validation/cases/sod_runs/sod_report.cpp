@@ -16,8 +16,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "validation/cases/sod_runs/sod_runs.hpp"
 #include "validation/case_run.hpp"
+#include "validation/cases/sod_runs/sod_runs.hpp"
 #include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"

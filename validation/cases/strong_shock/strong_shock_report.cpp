@@ -18,8 +18,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "validation/cases/strong_shock/strong_shock_case.hpp"
 #include "validation/case_run.hpp"
+#include "validation/cases/strong_shock/strong_shock_case.hpp"
 #include "validation/figures.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
