@@ -129,7 +129,7 @@ def validation_table(snapshots):
         "|---|---|---|---|---|---|---|",
     ]
     provenance = [
-        "| report | run (UTC) | source | decks | particles | threads | wall [s] |",
+        "| report | written (UTC) | source tree then | decks | particles | threads | wall [s] |",
         "|---|---|---|---|---|---|---|",
     ]
     for case, runs in runs_by_case(snapshots):

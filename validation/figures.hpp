@@ -11,8 +11,10 @@
 // (a value or a range, and what it is: exact, experiment, paper, theory,
 // recorded, estimate, issue), the error (a percentage against the reference by
 // default, or the report's own metric) and a target with pass or fail.
-// Provenance: the UTC date, `git describe --always --dirty` of the source
-// tree at run time, decks, particles, threads and the report's wall seconds.
+// Provenance, taken when write() runs: the UTC date, `git describe --always
+// --dirty` of the source tree then (not of the tree the binary was built
+// from, which the build does not record), decks, particles, threads and the
+// report's wall seconds.
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
