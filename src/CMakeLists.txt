@@ -12,7 +12,7 @@ target_compile_definitions(sph_spawn PRIVATE SPH_PYTHON="/usr/bin/python3"
 # The build's provenance (src/build_info.hpp): regenerated at every build, rewritten only when a value changed.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" sph_build_type_upper)
 set(sph_build_info_cpp ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
-add_custom_target(sph_build_info
+add_custom_target(sph_build_info_generate
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/build_info.cpp.in
           -DOUTPUT=${sph_build_info_cpp} "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
           -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DFLAGS=${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${sph_build_type_upper}}"
@@ -21,14 +21,16 @@ add_custom_target(sph_build_info
   BYPRODUCTS ${sph_build_info_cpp}
   COMMENT "build_info.cpp: git describe of the source tree")
 add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp initial_fields.cpp simulation.cpp run.cpp
-            checkpoints.cpp interrupt.cpp progress.cpp provenance.cpp deck_docs.cpp case_lookup.cpp plot_run.cpp
-            ${sph_build_info_cpp})
-add_dependencies(sph_driver sph_build_info)
+            checkpoints.cpp interrupt.cpp progress.cpp provenance.cpp deck_docs.cpp case_lookup.cpp plot_run.cpp)
+# (a library of its own: the validation reports' figures record the code version too)
+add_library(sph_build_info STATIC ${sph_build_info_cpp})
+target_include_directories(sph_build_info PUBLIC ${PROJECT_SOURCE_DIR})
+add_dependencies(sph_build_info sph_build_info_generate)
 # The shipped cases' folder when neither --cases nor SPH_CASES_DIR names one (src/case_lookup.hpp).
 set_source_files_properties(case_lookup.cpp PROPERTIES COMPILE_DEFINITIONS
                             SPH_CASES_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/cases")
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output sph_spawn tomlplusplus::tomlplusplus
+target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output sph_spawn sph_build_info tomlplusplus::tomlplusplus
                       OpenMP::OpenMP_CXX PRIVATE muparser::muparser)
 
 add_executable(sph main.cpp)

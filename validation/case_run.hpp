@@ -41,6 +41,8 @@ inline std::vector<std::string> material_names(const driver::Deck& deck) {
   for (const auto& m : deck.materials) names.push_back(m.name);
   return names;
 }
+/// The real particles the deck lays (laid once here; for a report's figures' provenance).
+std::size_t deck_particles(const driver::Deck& deck);
 
 /// The command line every case report takes:
 ///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...] [--reference FILE]
@@ -50,6 +52,7 @@ struct ReportSetup {
   driver::Deck deck;
   std::filesystem::path out;
   Reference reference;  ///< the case's reference.toml
+  int threads = 2;
 };
 
 /// A report's own on/off switch, e.g. --tension-study.
