@@ -88,6 +88,46 @@ void write_text_atomically(const std::filesystem::path& target, const std::strin
   write_file_atomically(target, std::string_view(text));
 }
 
+AppendFile::AppendFile(const std::filesystem::path& file, std::uintmax_t keep) : file_(file) {
+  auto fail_here = [&](const char* step) {
+    const int error = errno;
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error("cannot write '" + file_.string() + "': " + std::strerror(error) + " (" + step + ")");
+  };
+  do fd_ = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0666);
+  while (fd_ < 0 && errno == EINTR);
+  if (fd_ < 0) fail_here("opening it");
+  if (::ftruncate(fd_, static_cast<off_t>(keep)) != 0) fail_here("cutting it to the rows kept");
+  if (::lseek(fd_, 0, SEEK_END) < 0) fail_here("seeking its end");
+}
+
+AppendFile::AppendFile(AppendFile&& other) noexcept : file_(std::move(other.file_)), fd_(other.fd_) { other.fd_ = -1; }
+
+AppendFile::~AppendFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void AppendFile::append(std::string_view bytes) {
+  if (fd_ < 0) throw std::runtime_error("cannot write '" + file_.string() + "': it is closed");
+  if (const int error = write_all(fd_, bytes))
+    throw std::runtime_error("cannot write '" + file_.string() + "': " + std::strerror(error) + " (appending)");
+}
+
+void AppendFile::close() {
+  if (fd_ < 0) return;
+  int synced;
+  do synced = call_fsync(fd_);
+  while (synced != 0 && errno == EINTR);
+  const int sync_error = synced != 0 ? errno : 0;
+  const int closed = ::close(fd_);
+  const int close_error = closed != 0 && errno != EINTR ? errno : 0;
+  fd_ = -1;
+  if (sync_error || close_error)
+    throw std::runtime_error("cannot write '" + file_.string() + "': " + std::strerror(sync_error ? sync_error : close_error) +
+                             (sync_error ? " (syncing it)" : " (closing it)"));
+}
+
 std::optional<pid_t> temporary_owner(const std::string& file_name) {
   // "<name>.tmp.<pid>.<serial>": a name, the infix, then two decimal numbers.
   const std::size_t serial_dot = file_name.rfind('.');

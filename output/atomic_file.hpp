@@ -14,6 +14,7 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -28,6 +29,29 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 
 // The same for text (.pvd, summary.json, resolved.toml): the bytes of text, as they are.
 void write_text_atomically(const std::filesystem::path& target, const std::string& text);
+
+// A file grown by appending (a run's history.csv): not atomic, but every
+// byte an append() hands over is written with POSIX write (partial writes and
+// EINTR retried) before it returns. Opening keeps the first `keep` bytes of
+// the present content and cuts the rest (keep 0: an empty file). A failure is
+// a std::runtime_error of one line, "cannot write '<file>': <OS error>
+// (<step>)", as the atomic writes'.
+class AppendFile {
+ public:
+  AppendFile(const std::filesystem::path& file, std::uintmax_t keep);
+  AppendFile(AppendFile&& other) noexcept;
+  AppendFile& operator=(AppendFile&&) = delete;
+  AppendFile(const AppendFile&) = delete;
+  ~AppendFile();
+  void append(std::string_view bytes);
+  // fsync and close (the destructor closes without syncing, and reports nothing).
+  void close();
+  const std::filesystem::path& path() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  int fd_ = -1;
+};
 
 // The process id in a temporary's file name "<name>.tmp.<pid>.<serial>", or
 // nothing if file_name is not one (prepare_directory finds stale ones by it).

@@ -2,9 +2,9 @@
 # muParser (Debian's libmuparser-dev): the expressions of a deck's initial fields (initial_fields.cpp).
 find_package(muparser REQUIRED)
 add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp initial_fields.cpp simulation.cpp run.cpp
-            checkpoints.cpp interrupt.cpp)
+            checkpoints.cpp interrupt.cpp history.cpp impact_observables.cpp)
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output sph_validation tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
                       PRIVATE muparser::muparser)
 
 add_executable(sph main.cpp)
@@ -40,7 +40,7 @@ endif()
 
 if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
-                 tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp tests/test_initial_fields.cpp)
+                 tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp tests/test_initial_fields.cpp tests/test_history.cpp)
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # test_output_faults.cpp runs the sph binary in a child process (a file-size limit, unwritable folders).

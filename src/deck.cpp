@@ -563,6 +563,8 @@ void bind_output(const Entry& e, Deck& d) {
   e.assign("directory", d.output_directory);
   e.assign("interval", d.output_interval);
   e.assign("times", d.output_times);
+  e.assign("history_every", d.history_every);
+  e.assign("history_observables", d.history_observables);
 }
 
 void bind_body_force(const Entry& e, Deck& d) { e.assign("gravity", d.gravity); }

@@ -146,6 +146,8 @@ struct Deck {
   std::filesystem::path output_directory;
   double output_interval{};
   std::vector<double> output_times;  ///< extra snapshot times
+  long history_every{};              ///< cycles between rows of history.csv (0: none)
+  std::string history_observables;   ///< auto, none or impact (src/history.hpp)
   std::vector<MaterialSpec> materials;
   std::vector<BlockSpec> blocks;
   std::vector<BoundarySpec> boundaries;

@@ -183,6 +183,13 @@ std::vector<KeySpec> declare_keys() {
           .range(at_least(1))
           .doc("the most snapshots a run may write: an interval that would write more (end_time / interval) is refused "
                "(each snapshot also ends a step there, so a tiny interval would crawl)"),
+      key("output", "history_every", T::integer)
+          .by_default("1")
+          .range(at_least(0))
+          .doc("cycles between the rows of DIR/history.csv (conservation, extremes, impact observables; src/history.hpp); "
+               "0: no history file"),
+      choice("output", "history_observables", history_observables())
+          .doc("the observables history.csv adds to the totals (src/history.hpp)"),
 
       key("body_force", "gravity", T::vector, Q::acceleration)
           .by_default("0")
@@ -782,6 +789,16 @@ const ChoiceFamily& block_file_formats() {
   static const ChoiceFamily f{"block.format",
                               {{"csv", "a CSV table: a header of column names, one particle a row"},
                                {"vtu", "a .vtu snapshot this code wrote (points and named point arrays)"}}};
+  return f;
+}
+
+const ChoiceFamily& history_observables() {
+  static const ChoiceFamily f{
+      "output.history_observables",
+      {{"auto", "the impact observables when the deck is an impact (2D, a moving lattice block and one at rest)"},
+       {"none", "the totals and extremes only"},
+       {"impact", "the debris front, its velocity and the hole (src/impact_observables.hpp); refused for a deck "
+                  "that is not an impact"}}};
   return f;
 }
 

@@ -210,6 +210,7 @@ const ChoiceFamily& mie_gruneisen_forms();
 const ChoiceFamily& block_file_formats();
 /// The paper's Table 1 metals (material.library, physics::table1_material).
 const ChoiceFamily& table1_materials();
+const ChoiceFamily& history_observables();
 
 /// A number as error messages and `sph keys` show it (10 significant digits).
 std::string show_number(double v);

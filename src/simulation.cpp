@@ -94,6 +94,7 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
   plan_.title = deck.title;
   plan_.resolved_toml = resolved_toml(deck);
   plan_.resolved = resolved_json(deck);
+  plan_.history = history_plan(deck);
   for (const MaterialSpec& m : deck.materials) {
     material_names_.push_back(m.name);
     eos_.push_back(m.eos);
@@ -380,6 +381,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   std::optional<output::PvdSeries> series;
   OutputSchedule schedule(plan_.end_time, plan_.output_interval, plan_.output_times);
   result.start = physics::totals(p_);
+  History<Dim> history(plan_.history, dir / "history.csv", p_);  // S0 from the initial state, before any restore
 
   // The run's own state beside the simulation's: schedule, series, start totals.
   auto save_run = [&](output::CheckpointRecords& c) {
@@ -426,6 +428,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   } else if (snapshots) {
     series.emplace(dir / (stem + ".pvd"));
   }
+  history.begin(p_, result.start, time_, step_, options.resume != nullptr);
 
   auto write_snapshot = [&] {
     const double t0 = omp_get_wtime();
@@ -435,10 +438,12 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
     output::write_vtu(dir / name, frame_of(p_, time_, step_));
     series->add(time_, name);
     result.snapshots.push_back(dir / name);
+    history.flush();
     shares_.output += omp_get_wtime() - t0;
   };
   auto write_checkpoint = [&] {
     const double t0 = omp_get_wtime();
+    history.flush();  // its rows up to the checkpoint's cycle are on disk before it is
     output::CheckpointRecords c;
     save_run(c);
     const fs::path file = checkpoint_path(dir, stem, step_);
@@ -472,6 +477,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
     while (!schedule.finished(time_) && step_ < max_steps) {
       if ((result.interrupted_by = InterruptGuard::requested()) != 0) break;
       const double dt = cycle(true);
+      history.record(p_, time_, dt, step_, schedule.finished(time_));
       if (options.checkpoint_every > 0 && step_ % options.checkpoint_every == 0) write_checkpoint();
       if (step_ % kGoodStateEvery == 0) save_run(good);  // (each record replaced)
       if (!options.quiet && options.progress_every > 0 && step_ % options.progress_every == 0)
@@ -497,6 +503,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   // when asked for, and always after a signal or a non-physical state.
   if (snapshots && (series->entries().empty() || series->entries().back().first < time_)) write_snapshot();
   if (options.checkpoint_every > 0 || result.interrupted_by || result.failure) write_checkpoint();
+  history.finish();
 
   result.steps = step_;
   result.time = time_;
@@ -539,6 +546,7 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   shares.set("pair", shares_.pair);
   shares.set("integrate", shares_.integrate);
   shares.set("output", shares_.output);
+  shares.set("history", history.seconds());
   summary.set("seconds", shares);
   summary.set("start", totals_json(result.start));
   summary.set("end", totals_json(result.end));

@@ -26,6 +26,7 @@
 #include "physics/state_update.hpp"
 #include "physics/viscosity.hpp"
 #include "src/deck.hpp"
+#include "src/history.hpp"
 
 namespace sph::driver {
 
@@ -97,6 +98,7 @@ struct RunPlan {
   std::string deck_file, title;
   std::string resolved_toml;      ///< the resolved deck (src/deck.hpp: resolved_toml)
   output::JsonObject resolved;    ///< the same for summary.json
+  HistoryPlan history;            ///< DIR/history.csv (src/history.hpp)
 };
 
 /// The run loop, compiled once per dimension. The choices that are template

@@ -8,31 +8,14 @@
 
 #include "physics/particles.hpp"
 #include "src/deck.hpp"
+#include "src/impact_observables.hpp"
 #include "validation/plot.hpp"
 #include "validation/reference.hpp"
 
 namespace sph::validation {
 
-struct Arrays2D {
-  std::vector<double> x, y, vx, vy, rho, p, m;
-  std::vector<std::int64_t> material, id;
-};
-
-inline Arrays2D arrays_of(const physics::Particles<2>& p) {
-  Arrays2D a;
-  for (std::size_t i = 0; i < p.real(); ++i) {
-    a.x.push_back(p.x[i][0]);
-    a.y.push_back(p.x[i][1]);
-    a.vx.push_back(p.v[i][0]);
-    a.vy.push_back(p.v[i][1]);
-    a.rho.push_back(p.rho[i]);
-    a.p.push_back(p.pressure[i]);
-    a.m.push_back(p.m[i]);
-    a.material.push_back(p.material[i]);
-    a.id.push_back(p.id[i]);
-  }
-  return a;
-}
+using driver::Arrays2D;  // (src/impact_observables.hpp)
+using driver::arrays_of;
 
 /// The command line every case report takes:
 ///   NAME [DECK] [--out DIR] [--threads N] [--set section.key=value ...] [--reference FILE]

@@ -16,6 +16,10 @@
    step, particle and field, and the last good state (cycle 1769) is the last
    snapshot and the checkpoint; a restart from it meets the same state; an
    energy floor (material.energy_floor) takes the run past it, counted.
+DIR/history.csv: a signal's stop keeps a row for every cycle to the stop, the
+restart goes on from there (one row a cycle), a restarted run's file is the
+straight run's byte for byte, and a stop on a non-physical state ends it at
+the last good cycle.
 """
 import os
 import pathlib
@@ -56,6 +60,12 @@ def series(d, stem):
     return out
 
 
+def history_cycles(d):
+    """The cycle column of DIR/history.csv."""
+    lines = (d / "history.csv").read_text().splitlines()
+    return [int(l.split(",")[0]) for l in lines if not l.startswith("#")][1:]
+
+
 def start_and_signal(d, sigs, after_step):
     """Run Cu/Al on 2 threads; once it prints `step after_step`, send sigs."""
     p = subprocess.Popen([sph, "run", str(cases / "cu_al_impact.toml"), "--threads", "2", "--out", str(d),
@@ -91,6 +101,7 @@ for sig, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143), (signal.SIGHUP, 1
         check(after["status"] == "completed" and after["steps"] == stop + 10 and after["first_step"] == stop,
               f"restart after {name}: ran cycles {stop}..{stop + 10}: {after['status']}, {after['steps']}")
         check(len(series(d, "cu_al_impact")) == len(entries) + 1, "restart: the series goes on in the same .pvd")
+        check(history_cycles(d) == list(range(stop + 11)), f"history.csv: one row a cycle, 0..{stop + 10}")
 
 # 2. a second signal stops at once
 d = fresh("interrupt_twice")
@@ -116,6 +127,8 @@ for t, f in a.items():
         check((straight / f).read_bytes() == (split / b[t]).read_bytes(), f"snapshot at t = {t!r} bitwise equal")
 sa, sb = (json.loads((x / "summary.json").read_text()) for x in (straight, split))
 check(sa["end"] == sb["end"], f"end totals equal: {sa['end']} vs {sb['end']}")
+check((straight / "history.csv").read_bytes() == (split / "history.csv").read_bytes(),
+      "history.csv of the restarted run is the straight run's, byte for byte")
 check(sorted(p.name for p in split.glob("*.checkpoint")) == ["sod_step0000000080.checkpoint",
                                                             "sod_step0000000100.checkpoint"],
       f"the two newest checkpoints kept: {sorted(p.name for p in split.glob('*.checkpoint'))}")
@@ -149,6 +162,7 @@ check(summary["steps"] == 1769 and summary["status"].startswith("failed: "), f"s
       f"{summary['steps']} {summary['status'][:40]}")
 check(summary["checkpoint"] == "sod_step0000001769.checkpoint", f"checkpoint of the last good state: {summary['checkpoint']}")
 check(series(d, "sod")[-1][0] == summary["time"], "the last snapshot is the last good state")
+check(history_cycles(d)[-1] == 1769, f"history.csv ends at the last good cycle: {history_cycles(d)[-1]}")
 r = run("restart", str(d))
 check(r.returncode == 3 and "step 1770" in r.stderr, f"a restart meets the same state: {r.returncode} {r.stderr!r}")
 d = fresh("negative_energy_floor")

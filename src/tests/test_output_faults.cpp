@@ -140,7 +140,7 @@ TEST_CASE("a disk that fills after the first snapshot: exit 1, one line, the ser
   REQUIRE(listed == std::vector<std::string>{"sod_000000.vtu"});
   for (const std::string& vtu : listed) check_readable(out / vtu, sod_particles);
   // Nothing half written: no temporary, no snapshot the .pvd does not list.
-  REQUIRE(listing(out) == std::vector<std::string>{"resolved.toml", "sod.pvd", "sod_000000.vtu"});
+  REQUIRE(listing(out) == std::vector<std::string>{"history.csv", "resolved.toml", "sod.pvd", "sod_000000.vtu"});
 }
 
 TEST_CASE("an output folder that cannot be made or written: exit 1, one line with the OS error", "[faults]") {
@@ -200,6 +200,6 @@ TEST_CASE("a run into an earlier run's folder removes its stale temporaries and 
   // The new series (the start and step 2) and nothing of the old one.
   REQUIRE(pvd_entries(out / "sod.pvd") == std::vector<std::string>{"sod_000000.vtu", "sod_000001.vtu"});
   for (const std::string& vtu : pvd_entries(out / "sod.pvd")) check_readable(out / vtu, sod_particles);
-  REQUIRE(listing(out) == std::vector<std::string>{"notes.txt", "resolved.toml", "sod.pvd", "sod_000000.vtu",
+  REQUIRE(listing(out) == std::vector<std::string>{"history.csv", "notes.txt", "resolved.toml", "sod.pvd", "sod_000000.vtu",
                                                    "sod_000001.vtu", "summary.json"});
 }

@@ -3,61 +3,23 @@
 // hitting a plate block, the debris cloud measured with
 // validation/cloud_measure.hpp. Shared by impact_report and its tests.
 //
-// The geometry comes from the deck: the projectile is the first block that
-// moves, the plate the first block at rest; the impact axis is the projectile's
-// velocity direction; the plate's faces and lateral extent are its lattice
-// bounds. Plate particles are told apart by id (set-up lays blocks in order),
-// so a zinc rod on a zinc plate is measured as well as copper on aluminium.
-//
-// Definitions (the report repeats them):
-//  - debris: particles beyond the plate's rear face (s > rear face);
-//  - length (extreme): farthest debris particle - rear face;
-//  - length (cone vertex): the farthest debris particle with at least
-//    `front_neighbours` other debris particles within `front_radius` (2 h):
-//    the front of the connected cloud, ignoring isolated particles and
-//    small drops;
-//  - front velocity: the axial velocity of the extreme particle, and the
-//    mass-weighted mean over a slab of 2 h behind the cone-vertex front; also
-//    the finite difference of the fronts between measurement times;
-//  - width: lateral extent of the debris (extreme, and 1 %-99 % by mass);
-//  - hole: the empty run of lateral bins (2 plate spacings wide) around the
-//    axis with no plate particle left within one plate thickness of the
-//    plate's original faces.
+// The geometry, the definitions of the observables and the measurement of
+// one state are src/impact_observables.hpp's (the run's history.csv measures
+// with them too).
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
 #include "src/deck.hpp"
-#include "validation/cloud_measure.hpp"
-#include "validation/interface_measure.hpp"
+#include "src/impact_observables.hpp"
 
 namespace sph::validation {
 
-struct ImpactGeometry {
-  std::size_t projectile_block = 0, plate_block = 0;
-  Vec2 axis_direction{};                 ///< unit projectile velocity
-  double speed = 0;                      ///< projectile speed [m/s]
-  double front_face = 0, rear_face = 0;  ///< axial coordinates of the plate's faces [m]
-  double lateral_min = 0, lateral_max = 0, axis_lateral = 0;
-  double plate_spacing = 0, plate_thickness = 0, h = 0;
-  std::int64_t plate_id_begin = 0, plate_id_end = 0;  ///< plate particle ids [begin, end)
-  std::int64_t projectile_material = 0, plate_material = 0;
-};
-
-/// Throws std::invalid_argument if the deck is not 2D, has no moving block or
-/// no block at rest, or the blocks are not lattices.
-ImpactGeometry impact_geometry(const driver::Deck& deck);
-
-struct ImpactSample {
-  double t = 0;
-  DebrisCloud cloud;
-  double front_vertex = 0, length_vertex = 0;  ///< the cone-vertex front (front_dense)
-  SlabVelocity velocity_vertex;                ///< slab behind the cone-vertex front
-  PlateHole hole;
-  std::size_t failed = 0;                      ///< particles failed by the spall cut-off
-  bool two_materials = false;                  ///< projectile and plate differ: `interface` is measured
-  InterfaceQuality interface;                  ///< projectile (a) against plate (b) material, radius 2 h
-};
+using driver::impact_geometry;
+using driver::ImpactGeometry;
+using driver::ImpactOptions;
+using driver::ImpactSample;
+using driver::measure_snapshot;
 
 struct ImpactHistory {
   ImpactGeometry geometry;
@@ -68,22 +30,10 @@ struct ImpactHistory {
   double momentum_start = 0, momentum_end = 0;  ///< axial momentum
 };
 
-struct ImpactOptions {
-  double front_radius_h = 2.0;  ///< cone-vertex front: neighbour radius in units of h
-  int front_neighbours = 3;
-};
-
 /// Run the deck, measuring at each of `times` (ascending, <= end time);
 /// particle CSVs (x, y, vx, vy, density, pressure, material, body, failed;
 /// body 1 plate, 0 every other block) go to `pictures` when it is not empty.
 ImpactHistory measure_impact(const driver::Deck& deck, const std::vector<double>& times,
                              const std::filesystem::path& pictures, const ImpactOptions& options = {});
-
-/// Measure one snapshot (plain arrays and ids) - the part of measure_impact
-/// that needs no run, for tests.
-ImpactSample measure_snapshot(const ImpactGeometry& g, double t, const std::vector<double>& x,
-                              const std::vector<double>& y, const std::vector<double>& vx,
-                              const std::vector<double>& vy, const std::vector<double>& m,
-                              const std::vector<std::int64_t>& id, const ImpactOptions& options = {});
 
 }  // namespace sph::validation

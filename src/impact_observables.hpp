@@ -1,0 +1,100 @@
+#pragma once
+// The observables of a hypervelocity impact (Buruchenko 2002 §1.5-1.8) on one
+// state: a projectile block hitting a plate block, the debris cloud measured
+// with validation/cloud_measure.hpp (the pure sph_validation library). The run
+// (src/history.hpp: DIR/history.csv) and the impact validation case
+// (validation/cases/impact/impact_case.cpp) measure with these same functions.
+//
+// The geometry comes from the deck: the projectile is the first block that
+// moves, the plate the first block at rest; the impact axis is the projectile's
+// velocity direction; the plate's faces and lateral extent are its lattice
+// bounds. Plate particles are told apart by id (set-up lays blocks in order),
+// so a zinc rod on a zinc plate is measured as well as copper on aluminium.
+//
+// Definitions (the impact report repeats them):
+//  - debris: particles beyond the plate's rear face (s > rear face);
+//  - length (extreme): farthest debris particle - rear face;
+//  - length (cone vertex): the farthest debris particle with at least
+//    `front_neighbours` other debris particles within `front_radius` (2 h):
+//    the front of the connected cloud, ignoring isolated particles and
+//    small drops;
+//  - front velocity: the axial velocity of the extreme particle, and the
+//    mass-weighted mean over a slab of 2 h behind the cone-vertex front; also
+//    the finite difference of the fronts between measurement times;
+//  - width: lateral extent of the debris (extreme, and 1 %-99 % by mass);
+//  - hole: the empty run of lateral bins (2 plate spacings wide) around the
+//    axis with no plate particle left within one plate thickness of the
+//    plate's original faces.
+#include <cstdint>
+#include <vector>
+
+#include "physics/particles.hpp"
+#include "src/deck.hpp"
+#include "validation/cloud_measure.hpp"
+#include "validation/interface_measure.hpp"
+
+namespace sph::driver {
+
+using validation::Vec2;
+
+struct ImpactGeometry {
+  std::size_t projectile_block = 0, plate_block = 0;
+  Vec2 axis_direction{};                 ///< unit projectile velocity
+  double speed = 0;                      ///< projectile speed [m/s]
+  double front_face = 0, rear_face = 0;  ///< axial coordinates of the plate's faces [m]
+  double lateral_min = 0, lateral_max = 0, axis_lateral = 0;
+  double plate_spacing = 0, plate_thickness = 0, h = 0;
+  std::int64_t plate_id_begin = 0, plate_id_end = 0;  ///< plate particle ids [begin, end)
+  std::int64_t projectile_material = 0, plate_material = 0;
+};
+
+/// Throws std::invalid_argument if the deck is not 2D, has no moving block or
+/// no block at rest, or the blocks are not lattices.
+ImpactGeometry impact_geometry(const Deck& deck);
+
+struct ImpactSample {
+  double t = 0;
+  validation::DebrisCloud cloud;
+  double front_vertex = 0, length_vertex = 0;  ///< the cone-vertex front (front_dense)
+  validation::SlabVelocity velocity_vertex;    ///< slab behind the cone-vertex front
+  validation::PlateHole hole;
+  std::size_t failed = 0;                      ///< particles failed by the spall cut-off (impact_case)
+  bool two_materials = false;                  ///< projectile and plate differ: `interface` is measured
+  validation::InterfaceQuality interface;      ///< projectile (a) against plate (b) material, radius 2 h
+};
+
+struct ImpactOptions {
+  double front_radius_h = 2.0;  ///< cone-vertex front: neighbour radius in units of h
+  int front_neighbours = 3;
+};
+
+/// Measure one snapshot (plain arrays and ids): the cloud, the cone-vertex
+/// front and its slab velocity, the hole (not `failed` nor `interface`).
+ImpactSample measure_snapshot(const ImpactGeometry& g, double t, const std::vector<double>& x,
+                              const std::vector<double>& y, const std::vector<double>& vx,
+                              const std::vector<double>& vy, const std::vector<double>& m,
+                              const std::vector<std::int64_t>& id, const ImpactOptions& options = {});
+
+/// The real particles of a 2D table as plain arrays (what the measurements take).
+struct Arrays2D {
+  std::vector<double> x, y, vx, vy, rho, p, m;
+  std::vector<std::int64_t> material, id;
+};
+
+inline Arrays2D arrays_of(const physics::Particles<2>& p) {
+  Arrays2D a;
+  for (std::size_t i = 0; i < p.real(); ++i) {
+    a.x.push_back(p.x[i][0]);
+    a.y.push_back(p.x[i][1]);
+    a.vx.push_back(p.v[i][0]);
+    a.vy.push_back(p.v[i][1]);
+    a.rho.push_back(p.rho[i]);
+    a.p.push_back(p.pressure[i]);
+    a.m.push_back(p.m[i]);
+    a.material.push_back(p.material[i]);
+    a.id.push_back(p.id[i]);
+  }
+  return a;
+}
+
+}  // namespace sph::driver
