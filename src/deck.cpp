@@ -565,6 +565,7 @@ void bind_output(const Entry& e, Deck& d) {
   e.assign("times", d.output_times);
   e.assign("history_every", d.history_every);
   e.assign("history_observables", d.history_observables);
+  e.assign("history_observables_every", d.history_observables_every);
 }
 
 void bind_body_force(const Entry& e, Deck& d) { e.assign("gravity", d.gravity); }

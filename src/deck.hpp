@@ -148,6 +148,7 @@ struct Deck {
   std::vector<double> output_times;  ///< extra snapshot times
   long history_every{};              ///< cycles between rows of history.csv (0: none)
   std::string history_observables;   ///< auto, none or impact (src/history.hpp)
+  long history_observables_every{};  ///< cycles between measurements of the impact observables
   std::vector<MaterialSpec> materials;
   std::vector<BlockSpec> blocks;
   std::vector<BoundarySpec> boundaries;

@@ -184,12 +184,17 @@ std::vector<KeySpec> declare_keys() {
           .doc("the most snapshots a run may write: an interval that would write more (end_time / interval) is refused "
                "(each snapshot also ends a step there, so a tiny interval would crawl)"),
       key("output", "history_every", T::integer)
-          .by_default("1")
+          .by_default("10")
           .range(at_least(0))
           .doc("cycles between the rows of DIR/history.csv (conservation, extremes, impact observables; src/history.hpp); "
                "0: no history file"),
       choice("output", "history_observables", history_observables())
           .doc("the observables history.csv adds to the totals (src/history.hpp)"),
+      key("output", "history_observables_every", T::integer)
+          .by_default("100")
+          .range(at_least(1))
+          .doc("cycles between measurements of the impact observables: the first row at or after each multiple "
+               "measures them, the rows between repeat the last measurement (a measurement costs tens of rows)"),
 
       key("body_force", "gravity", T::vector, Q::acceleration)
           .by_default("0")

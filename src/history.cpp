@@ -12,6 +12,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace sph::driver {
 
@@ -32,8 +33,10 @@ void put_number(std::string& out, double v) {
 }
 
 /// The file's lines up to and including its row of `cycle` (or the last row
-/// before it), when it begins with `header`; nullopt otherwise.
-std::optional<std::uintmax_t> kept_bytes(const std::filesystem::path& file, const std::string& header, long cycle) {
+/// before it), when it begins with `header`; nullopt otherwise. `last_row`:
+/// the last of those rows (empty: none).
+std::optional<std::uintmax_t> kept_bytes(const std::filesystem::path& file, const std::string& header, long cycle,
+                                         std::string& last_row) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return std::nullopt;
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -44,6 +47,7 @@ std::optional<std::uintmax_t> kept_bytes(const std::filesystem::path& file, cons
     if (end == std::string::npos) break;  // a row cut short by a killed run
     const long row = std::strtol(text.c_str() + at, nullptr, 10);
     if (row > cycle) break;
+    last_row = text.substr(at, end - at);
     at = end + 1;
   }
   return at;
@@ -54,6 +58,7 @@ std::optional<std::uintmax_t> kept_bytes(const std::filesystem::path& file, cons
 HistoryPlan history_plan(const Deck& deck) {
   HistoryPlan plan;
   plan.every = deck.history_every;
+  plan.observables_every = deck.history_observables_every;
   plan.deck_file = deck.file.string();
   plan.title = deck.title;
   std::replace(plan.title.begin(), plan.title.end(), '\n', ' ');  // the header is one line
@@ -110,7 +115,7 @@ HistoryColumns history_columns(int dim, bool impact) {
 template <int Dim>
 History<Dim>::History(const HistoryPlan& plan, const std::filesystem::path& file,
                       const physics::Particles<Dim>& start_state)
-    : plan_(plan), path_(file) {
+    : plan_(plan), path_(file), observed_(plan.impact ? 5 : 0, std::numeric_limits<double>::quiet_NaN()) {
   if (!enabled()) return;
   for (std::size_t i = 0; i < start_state.real(); ++i) momentum_scale_ += start_state.m[i] * start_state.v[i].norm();
 }
@@ -123,7 +128,9 @@ std::string History<Dim>::header() const {
   h += "\n# energy_drift = (E - E0)/|E0|, momentum_drift = |P - P0|/S0 with S0 = sum m|v| = ";
   put_number(h, momentum_scale_);
   h += " at the start (0 when E0 or S0 is 0)";
-  if (plan_.impact) h += "; impact columns behind the plate's rear face, front_velocity of the extreme debris particle";
+  if (plan_.impact)
+    h += "; impact columns behind the plate's rear face, front_velocity of the extreme debris particle, measured every " +
+         std::to_string(plan_.observables_every) + " cycles (the rows between repeat the last)";
   h += "\n";
   for (std::size_t k = 0; k < c.names.size(); ++k) h += (k ? "," : "") + c.names[k];
   return h + "\n";
@@ -138,13 +145,20 @@ void History<Dim>::begin(const physics::Particles<Dim>& p, const physics::Totals
   const std::string head = header();
   std::optional<std::uintmax_t> keep;
   if (resumed) {
-    keep = kept_bytes(path_, head, cycle);
+    std::string last_row;
+    keep = kept_bytes(path_, head, cycle, last_row);
     if (!keep) std::cout << "history: " << path_.string() << " is missing or has other columns: begun anew\n";
+    // the measurement the rows after the checkpoint repeat is the one its last row holds
+    std::istringstream fields(last_row);
+    std::vector<std::string> row;
+    for (std::string f; std::getline(fields, f, ',');) row.push_back(f);
+    for (std::size_t k = 0; k < observed_.size() && row.size() >= observed_.size(); ++k)
+      observed_[k] = std::strtod(row[row.size() - observed_.size() + k].c_str(), nullptr);
   }
   file_.emplace(path_, keep.value_or(0));
   if (!keep) {
     buffer_ = head;
-    write_row(p, t, 0.0, cycle);
+    write_row(p, t, 0.0, cycle, true);
   }
   flush();
   seconds_ += omp_get_wtime() - t0;
@@ -154,7 +168,9 @@ template <int Dim>
 void History<Dim>::record(const physics::Particles<Dim>& p, double t, double dt, long cycle, bool last) {
   if (!file_ || (cycle % plan_.every != 0 && !last)) return;
   const double t0 = omp_get_wtime();
-  write_row(p, t, dt, cycle);
+  // the first row at or after a multiple of observables_every measures (no state: a restart agrees)
+  const long n = plan_.observables_every;
+  write_row(p, t, dt, cycle, last || cycle / n > (cycle - plan_.every) / n);
   if (t0 - last_write_ > kWriteEverySeconds || buffer_.size() > kBufferBytes) flush();
   seconds_ += omp_get_wtime() - t0;
 }
@@ -183,7 +199,7 @@ History<Dim>::~History() {
 }
 
 template <int Dim>
-void History<Dim>::write_row(const physics::Particles<Dim>& p, double t, double dt, long cycle) {
+void History<Dim>::write_row(const physics::Particles<Dim>& p, double t, double dt, long cycle, bool measure) {
   const physics::Totals<Dim> now = physics::totals(p);
   const double e0 = start_.energy();
   const double energy_drift = e0 != 0.0 ? (now.energy() - e0) / std::abs(e0) : 0.0;
@@ -191,7 +207,11 @@ void History<Dim>::write_row(const physics::Particles<Dim>& p, double t, double 
   double rho_max = -std::numeric_limits<double>::infinity(), pressure_max = rho_max;
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
   long failed = 0;
-  for (std::size_t i = 0; i < p.real(); ++i) {
+  const std::size_t n = p.real();
+  // min, max and a count are exact in any order: the same on any thread count
+#pragma omp parallel for schedule(static) reduction(max : rho_max, pressure_max, h_max) reduction(min : h_min) \
+    reduction(+ : failed)
+  for (std::size_t i = 0; i < n; ++i) {
     rho_max = std::max(rho_max, p.rho[i]);
     pressure_max = std::max(pressure_max, p.pressure[i]);
     h_min = std::min(h_min, p.h[i]);
@@ -207,14 +227,15 @@ void History<Dim>::write_row(const physics::Particles<Dim>& p, double t, double 
     r += ',', put_number(r, v);
   r += ',' + std::to_string(failed);
   if constexpr (Dim == 2) {
-    if (plan_.impact) {
-      const Arrays2D a = arrays_of(p);
+    if (plan_.impact && measure) {
+      Arrays2D& a = arrays_;
+      fill_arrays(p, a);
       const ImpactSample s = measure_snapshot(*plan_.impact, t, a.x, a.y, a.vx, a.vy, a.m, a.id);
-      for (double v : {s.cloud.length_extreme, s.length_vertex, s.cloud.length_robust, s.cloud.velocity_extreme,
-                       s.hole.width})
-        r += ',', put_number(r, v);
+      observed_ = {s.cloud.length_extreme, s.length_vertex, s.cloud.length_robust, s.cloud.velocity_extreme,
+                   s.hole.width};
     }
   }
+  for (double v : observed_) r += ',', put_number(r, v);
   r += '\n';
 }
 

@@ -19,7 +19,10 @@
 // in m and m/s behind the plate's rear face: debris_front (the extreme debris
 // particle), debris_front_vertex (the cone vertex), debris_front_mass (the
 // 1 %-mass front), front_velocity (the axial velocity of the extreme debris
-// particle), hole_diameter; `nan` while there is no debris.
+// particle), hole_diameter; `nan` while there is no debris. A measurement
+// costs tens of rows (sorts and a grid over the debris): the first row at or
+// after each multiple of output.history_observables_every cycles (and the
+// start and end rows) measures, the rows between repeat the last measurement.
 //
 // Sums are physics::totals (serial, in the table's order) and serial loops:
 // the file is the same byte for byte on any thread count. Numbers are written
@@ -46,6 +49,7 @@ namespace sph::driver {
 /// What a run's history reads of the deck (resolved in Simulation's constructor).
 struct HistoryPlan {
   long every = 0;                        ///< cycles between rows (0: no history file)
+  long observables_every = 1;            ///< cycles between measurements of the impact observables
   std::optional<ImpactGeometry> impact;  ///< set: the impact columns
   std::string deck_file, title;
 };
@@ -94,7 +98,7 @@ class History {
 
  private:
   std::string header() const;
-  void write_row(const physics::Particles<Dim>& p, double t, double dt, long cycle);
+  void write_row(const physics::Particles<Dim>& p, double t, double dt, long cycle, bool measure);
 
   HistoryPlan plan_;
   std::filesystem::path path_;
@@ -102,6 +106,8 @@ class History {
   double momentum_scale_ = 0.0;  ///< S0 = sum m|v| at the start
   std::optional<output::AppendFile> file_;
   std::string buffer_;
+  Arrays2D arrays_;  ///< 2D impact decks: the state as the measurements take it
+  std::vector<double> observed_;  ///< the last measurement of the impact columns (NaN: none yet)
   double last_write_ = 0.0;  ///< wall time of the last write
   double seconds_ = 0.0;
 };

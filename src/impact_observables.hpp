@@ -81,19 +81,28 @@ struct Arrays2D {
   std::vector<std::int64_t> material, id;
 };
 
+/// Fill `a` (its capacity kept: the run's history refills it every row).
+inline void fill_arrays(const physics::Particles<2>& p, Arrays2D& a) {
+  const std::size_t n = p.real();
+  for (auto* v : {&a.x, &a.y, &a.vx, &a.vy, &a.rho, &a.p, &a.m}) v->resize(n);
+  a.material.resize(n);
+  a.id.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a.x[i] = p.x[i][0];
+    a.y[i] = p.x[i][1];
+    a.vx[i] = p.v[i][0];
+    a.vy[i] = p.v[i][1];
+    a.rho[i] = p.rho[i];
+    a.p[i] = p.pressure[i];
+    a.m[i] = p.m[i];
+    a.material[i] = p.material[i];
+    a.id[i] = p.id[i];
+  }
+}
+
 inline Arrays2D arrays_of(const physics::Particles<2>& p) {
   Arrays2D a;
-  for (std::size_t i = 0; i < p.real(); ++i) {
-    a.x.push_back(p.x[i][0]);
-    a.y.push_back(p.x[i][1]);
-    a.vx.push_back(p.v[i][0]);
-    a.vy.push_back(p.v[i][1]);
-    a.rho.push_back(p.rho[i]);
-    a.p.push_back(p.pressure[i]);
-    a.m.push_back(p.m[i]);
-    a.material.push_back(p.material[i]);
-    a.id.push_back(p.id[i]);
-  }
+  fill_arrays(p, a);
   return a;
 }
 

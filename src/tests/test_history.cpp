@@ -130,7 +130,7 @@ void require_totals(const HistoryFile& h, const std::vector<double>& row, const 
 }  // namespace
 
 TEST_CASE("history.csv: the columns and their units, in 1D and in 2D", "[history]") {
-  const auto sod = driver::load_deck(SPH_SOURCE_DIR "/cases/sod.toml");
+  const auto sod = driver::load_deck(SPH_SOURCE_DIR "/cases/sod.toml", {"output.history_every=1"});
   const fs::path dir1 = test::scratch("history_columns_1d");
   driver::run_deck(sod, [&] {
     auto o = quiet_run(dir1);
@@ -225,7 +225,8 @@ TEST_CASE("history.csv: a run to the end time writes its last cycle, off the int
 }
 
 TEST_CASE("history.csv: the impact columns are the validation's measure_snapshot of the same state", "[history]") {
-  const auto deck = driver::load_deck(small_impact_deck(), {"output.history_every=50"});
+  const auto deck =
+      driver::load_deck(small_impact_deck(), {"output.history_every=50", "output.history_observables_every=50"});
   driver::Simulation<2> sim(deck);
   const fs::path dir = test::scratch("history_impact");
   auto options = quiet_run(dir);
@@ -251,7 +252,7 @@ TEST_CASE("history.csv: the impact columns are the validation's measure_snapshot
 }
 
 TEST_CASE("history.csv: cases/cu_al_impact.toml has the impact columns, cases/sod.toml not", "[history]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/cu_al_impact.toml");
+  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/cu_al_impact.toml", {"output.history_every=1"});
   REQUIRE(driver::history_plan(deck).impact.has_value());
   const fs::path dir = test::scratch("history_cu_al");
   auto options = quiet_run(dir);
@@ -266,7 +267,8 @@ TEST_CASE("history.csv: cases/cu_al_impact.toml has the impact columns, cases/so
 }
 
 TEST_CASE("history.csv: the same bytes on 1 and on 2 threads", "[history][threads]") {
-  const auto deck = driver::load_deck(small_impact_deck());
+  const auto deck =
+      driver::load_deck(small_impact_deck(), {"output.history_every=1", "output.history_observables_every=7"});
   std::string files[2];
   for (int threads : {1, 2}) {
     const fs::path dir = test::scratch("history_threads_" + std::to_string(threads));
@@ -282,39 +284,76 @@ TEST_CASE("history.csv: the same bytes on 1 and on 2 threads", "[history][thread
 }
 
 TEST_CASE("history.csv: a restart cuts the rows after its checkpoint and continues as the straight run", "[history]") {
-  const auto deck = driver::load_deck(small_impact_deck(), {"output.history_every=7"});
+  // rows every 7 cycles, the impact observables measured at the rows 35, 70, 105, ...: the restart from
+  // cycle 80 keeps the rows to 77 and its row 84 repeats the measurement of row 70, as the straight run's
+  const auto deck =
+      driver::load_deck(small_impact_deck(), {"output.history_every=7", "output.history_observables_every=35"});
   const fs::path straight = test::scratch("history_straight");
   auto options = quiet_run(straight);
-  options.max_steps = 60;
+  options.max_steps = 200;
   options.threads = 2;
   driver::run_deck(deck, options);
+  const HistoryFile h = read_history(straight / "history.csv");
+  REQUIRE(h.rows.size() == 29);  // 0, 7, ..., 196
+  REQUIRE(h.rows[12][0] == 84.0);
+  CHECK(!std::isnan(h.rows[12][h.column("debris_front")]));  // a measurement with debris is repeated
+  CHECK(h.rows[12][h.column("debris_front")] == h.rows[10][h.column("debris_front")]);
+  CHECK(h.rows[15][h.column("debris_front")] != h.rows[10][h.column("debris_front")]);  // row 105 measures anew
 
   const fs::path split = test::scratch("history_split");
   options = quiet_run(split);
-  options.max_steps = 30;
-  options.checkpoint_every = 20;  // checkpoints at 20 and 30, rows to 28
+  options.max_steps = 120;
+  options.checkpoint_every = 40;  // the newest two kept: 80 and 120; rows to 119
   options.threads = 1;
   driver::run_deck(deck, options);
-  const fs::path at_20 = split / "small_impact_step0000000020.checkpoint";
-  REQUIRE(fs::exists(at_20));
-  CHECK(read_history(split / "history.csv").rows.back()[0] == 28.0);
+  const fs::path at_80 = split / "small_impact_step0000000080.checkpoint";
+  REQUIRE(fs::exists(at_80));
+  CHECK(read_history(split / "history.csv").rows.back()[0] == 119.0);
   driver::RunOptions again;
   again.quiet = true;
   again.no_output = true;
-  again.max_steps = 60;
+  again.max_steps = 200;
   again.threads = 2;
-  driver::restart_run(at_20, again);
+  driver::restart_run(at_80, again);
   omp_set_num_threads(2);
-  CHECK(text_of(split / "history.csv") == text_of(straight / "history.csv"));
-  CHECK(read_history(split / "history.csv").rows.back()[0] == 56.0);
+  const std::string whole = text_of(straight / "history.csv");
+  CHECK(text_of(split / "history.csv") == whole);
 
   // a file cut short by a killed run (a row half written) continues as well
-  const std::string whole = text_of(straight / "history.csv");
-  const std::size_t row_21 = whole.find("\n21,") + 1;
-  std::ofstream(split / "history.csv", std::ios::binary | std::ios::trunc) << whole.substr(0, row_21 + 5);
-  driver::restart_run(at_20, again);
+  const std::size_t row_84 = whole.find("\n84,") + 1;
+  std::ofstream(split / "history.csv", std::ios::binary | std::ios::trunc) << whole.substr(0, row_84 + 5);
+  driver::restart_run(at_80, again);
   omp_set_num_threads(2);
   CHECK(text_of(split / "history.csv") == whole);
+}
+
+TEST_CASE("history.csv: the impact observables are measured at the first row after each interval, held between",
+          "[history]") {
+  const auto deck =
+      driver::load_deck(small_impact_deck(), {"output.history_every=10", "output.history_observables_every=25"});
+  const fs::path dir = test::scratch("history_held");
+  auto options = quiet_run(dir);
+  options.max_steps = 160;
+  driver::run_deck(deck, options);
+  const HistoryFile h = read_history(dir / "history.csv");
+  REQUIRE(h.rows.size() == 17);
+  const std::size_t front = h.column("debris_front"), hole = h.column("hole_diameter");
+  // measured at 0, 30, 50, 80, 100, 130, 150 (the first rows at or after 0, 25, 50, ...)
+  long measured = 0;
+  for (std::size_t k = 1; k < h.rows.size(); ++k) {
+    const long cycle = static_cast<long>(h.rows[k][0]);
+    const bool measures = cycle / 25 > (cycle - 10) / 25;
+    INFO("cycle " << cycle);
+    if (!measures) {
+      CHECK(std::isnan(h.rows[k][front]) == std::isnan(h.rows[k - 1][front]));
+      if (!std::isnan(h.rows[k][front])) CHECK(h.rows[k][front] == h.rows[k - 1][front]);
+      CHECK(h.rows[k][hole] == h.rows[k - 1][hole]);
+    } else if (!std::isnan(h.rows[k][front]) && !std::isnan(h.rows[k - 1][front])) {
+      CHECK(h.rows[k][front] != h.rows[k - 1][front]);  // the front moves between measurements
+      ++measured;
+    }
+  }
+  CHECK(measured >= 2);
 }
 
 TEST_CASE("history.csv: the deck keys refuse a negative interval and \"impact\" for a deck that is not one",
@@ -360,7 +399,7 @@ ssize_t disk_full(int, const void*, size_t) {
 }  // namespace
 
 TEST_CASE("history.csv: a failed write is one error naming the file and the OS error", "[history][errors]") {
-  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/sod.toml");
+  const auto deck = driver::load_deck(SPH_SOURCE_DIR "/cases/sod.toml", {"output.history_every=1"});
   driver::Simulation<1> sim(deck);
   const fs::path file = test::scratch("history_full") / "history.csv";
   driver::History<1> history(driver::history_plan(deck), file, sim.particles());

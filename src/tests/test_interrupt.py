@@ -16,10 +16,10 @@
    step, particle and field, and the last good state (cycle 1769) is the last
    snapshot and the checkpoint; a restart from it meets the same state; an
    energy floor (material.energy_floor) takes the run past it, counted.
-DIR/history.csv: a signal's stop keeps a row for every cycle to the stop, the
-restart goes on from there (one row a cycle), a restarted run's file is the
-straight run's byte for byte, and a stop on a non-physical state ends it at
-the last good cycle.
+DIR/history.csv (a row every 10 cycles): a signal's stop keeps the rows to the
+stop, the restart goes on from there, a restarted run's file is the straight
+run's byte for byte, and a stop on a non-physical state ends it at the last
+row before the bad cycle.
 """
 import os
 import pathlib
@@ -101,7 +101,7 @@ for sig, code in ((signal.SIGINT, 130), (signal.SIGTERM, 143), (signal.SIGHUP, 1
         check(after["status"] == "completed" and after["steps"] == stop + 10 and after["first_step"] == stop,
               f"restart after {name}: ran cycles {stop}..{stop + 10}: {after['status']}, {after['steps']}")
         check(len(series(d, "cu_al_impact")) == len(entries) + 1, "restart: the series goes on in the same .pvd")
-        check(history_cycles(d) == list(range(stop + 11)), f"history.csv: one row a cycle, 0..{stop + 10}")
+        check(history_cycles(d) == list(range(0, stop + 11, 10)), f"history.csv: a row every 10 cycles to {stop + 10}")
 
 # 2. a second signal stops at once
 d = fresh("interrupt_twice")
@@ -162,7 +162,7 @@ check(summary["steps"] == 1769 and summary["status"].startswith("failed: "), f"s
       f"{summary['steps']} {summary['status'][:40]}")
 check(summary["checkpoint"] == "sod_step0000001769.checkpoint", f"checkpoint of the last good state: {summary['checkpoint']}")
 check(series(d, "sod")[-1][0] == summary["time"], "the last snapshot is the last good state")
-check(history_cycles(d)[-1] == 1769, f"history.csv ends at the last good cycle: {history_cycles(d)[-1]}")
+check(history_cycles(d)[-1] == 1760, f"history.csv ends at the last row before the bad cycle: {history_cycles(d)[-1]}")
 r = run("restart", str(d))
 check(r.returncode == 3 and "step 1770" in r.stderr, f"a restart meets the same state: {r.returncode} {r.stderr!r}")
 d = fresh("negative_energy_floor")
