@@ -124,7 +124,8 @@ void AppendFile::close() {
   const int close_error = closed != 0 && errno != EINTR ? errno : 0;
   fd_ = -1;
   if (sync_error || close_error)
-    throw std::runtime_error("cannot write '" + file_.string() + "': " + std::strerror(sync_error ? sync_error : close_error) +
+    throw std::runtime_error("cannot write '" + file_.string() +
+                             "': " + std::strerror(sync_error ? sync_error : close_error) +
                              (sync_error ? " (syncing it)" : " (closing it)"));
 }
 

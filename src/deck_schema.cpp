@@ -186,8 +186,8 @@ std::vector<KeySpec> declare_keys() {
       key("output", "history_every", T::integer)
           .by_default("10")
           .range(at_least(0))
-          .doc("cycles between the rows of DIR/history.csv (conservation, extremes, impact observables; src/history.hpp); "
-               "0: no history file"),
+          .doc("cycles between the rows of DIR/history.csv (conservation, extremes, impact observables; "
+               "src/history.hpp); 0: no history file"),
       choice("output", "history_observables", history_observables())
           .doc("the observables history.csv adds to the totals (src/history.hpp)"),
       key("output", "history_observables_every", T::integer)
@@ -802,8 +802,9 @@ const ChoiceFamily& history_observables() {
       "output.history_observables",
       {{"auto", "the impact observables when the deck is an impact (2D, a moving lattice block and one at rest)"},
        {"none", "the totals and extremes only"},
-       {"impact", "the debris front, its velocity and the hole (src/impact_observables.hpp); refused for a deck "
-                  "that is not an impact"}}};
+       {"impact",
+        "the debris front, its velocity and the hole (src/impact_observables.hpp); refused for a deck "
+        "that is not an impact"}}};
   return f;
 }
 

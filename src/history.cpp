@@ -18,7 +18,7 @@ namespace sph::driver {
 
 namespace {
 
-constexpr double kWriteEverySeconds = 2.0;              // a killed run loses at most this much of its history
+constexpr double kWriteEverySeconds = 2.0;                  // a killed run loses at most this much of its history
 constexpr std::size_t kBufferBytes = std::size_t(1) << 20;  // and at most this many bytes
 
 /// Shortest text that reads back to the same double; "nan" for any NaN (no sign).
@@ -128,9 +128,10 @@ std::string History<Dim>::header() const {
   h += "\n# energy_drift = (E - E0)/|E0|, momentum_drift = |P - P0|/S0 with S0 = sum m|v| = ";
   put_number(h, momentum_scale_);
   h += " at the start (0 when E0 or S0 is 0)";
-  if (plan_.impact)
-    h += "; impact columns behind the plate's rear face, front_velocity of the extreme debris particle, measured every " +
-         std::to_string(plan_.observables_every) + " cycles (the rows between repeat the last)";
+  if (plan_.impact) {
+    h += "; impact columns behind the plate's rear face, front_velocity of the extreme debris particle, measured ";
+    h += "every " + std::to_string(plan_.observables_every) + " cycles (the rows between repeat the last)";
+  }
   h += "\n";
   for (std::size_t k = 0; k < c.names.size(); ++k) h += (k ? "," : "") + c.names[k];
   return h + "\n";
@@ -203,7 +204,8 @@ void History<Dim>::write_row(const physics::Particles<Dim>& p, double t, double 
   const physics::Totals<Dim> now = physics::totals(p);
   const double e0 = start_.energy();
   const double energy_drift = e0 != 0.0 ? (now.energy() - e0) / std::abs(e0) : 0.0;
-  const double momentum_drift = momentum_scale_ != 0.0 ? (now.momentum - start_.momentum).norm() / momentum_scale_ : 0.0;
+  const double momentum_drift = momentum_scale_ != 0.0 ? (now.momentum - start_.momentum).norm() / momentum_scale_
+                                                       : 0.0;
   double rho_max = -std::numeric_limits<double>::infinity(), pressure_max = rho_max;
   double h_min = std::numeric_limits<double>::infinity(), h_max = -h_min;
   long failed = 0;

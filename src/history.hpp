@@ -106,9 +106,9 @@ class History {
   double momentum_scale_ = 0.0;  ///< S0 = sum m|v| at the start
   std::optional<output::AppendFile> file_;
   std::string buffer_;
-  Arrays2D arrays_;  ///< 2D impact decks: the state as the measurements take it
+  Arrays2D arrays_;               ///< 2D impact decks: the state as the measurements take it
   std::vector<double> observed_;  ///< the last measurement of the impact columns (NaN: none yet)
-  double last_write_ = 0.0;  ///< wall time of the last write
+  double last_write_ = 0.0;       ///< wall time of the last write
   double seconds_ = 0.0;
 };
 

@@ -28,13 +28,15 @@ ImpactGeometry impact_geometry(const Deck& deck) {
   bool have_projectile = false, have_plate = false;
   for (std::size_t k = 0; k < deck.blocks.size(); ++k) {
     const auto& b = deck.blocks[k];
-    if (b.shape != "lattice") throw std::invalid_argument("impact_geometry: block " + std::to_string(k) + " is not a lattice");
+    if (b.shape != "lattice")
+      throw std::invalid_argument("impact_geometry: block " + std::to_string(k) + " is not a lattice");
     const bool moving = !b.velocity.empty() && norm2(b.velocity) > 0.0;
     if (moving && !have_projectile) g.projectile_block = k, have_projectile = true;
     if (!moving && !have_plate) g.plate_block = k, have_plate = true;
   }
   if (!have_projectile || !have_plate)
-    throw std::invalid_argument("impact_geometry: the deck needs a moving block (projectile) and a block at rest (plate)");
+    throw std::invalid_argument(
+        "impact_geometry: the deck needs a moving block (projectile) and a block at rest (plate)");
   const auto& projectile = deck.blocks[g.projectile_block];
   g.speed = norm2(projectile.velocity);
   g.axis_direction = {projectile.velocity[0] / g.speed, projectile.velocity[1] / g.speed};

@@ -58,9 +58,9 @@ struct ImpactSample {
   double front_vertex = 0, length_vertex = 0;  ///< the cone-vertex front (front_dense)
   validation::SlabVelocity velocity_vertex;    ///< slab behind the cone-vertex front
   validation::PlateHole hole;
-  std::size_t failed = 0;                      ///< particles failed by the spall cut-off (impact_case)
-  bool two_materials = false;                  ///< projectile and plate differ: `interface` is measured
-  validation::InterfaceQuality interface;      ///< projectile (a) against plate (b) material, radius 2 h
+  std::size_t failed = 0;                  ///< particles failed by the spall cut-off (impact_case)
+  bool two_materials = false;              ///< projectile and plate differ: `interface` is measured
+  validation::InterfaceQuality interface;  ///< projectile (a) against plate (b) material, radius 2 h
 };
 
 struct ImpactOptions {

@@ -215,7 +215,8 @@ TEST_CASE("history.csv: the totals are physics::totals at those cycles, the drif
 }
 
 TEST_CASE("history.csv: a run to the end time writes its last cycle, off the interval too", "[history]") {
-  const auto deck = driver::load_deck(small_impact_deck(), {"output.history_every=1000", "numerics.end_time=\"0.1 us\""});
+  const auto deck = driver::load_deck(small_impact_deck(),
+                                      {"output.history_every=1000", "numerics.end_time=\"0.1 us\""});
   const fs::path dir = test::scratch("history_last");
   const auto report = driver::run_deck(deck, quiet_run(dir));
   const HistoryFile h = read_history(dir / "history.csv");
@@ -225,8 +226,8 @@ TEST_CASE("history.csv: a run to the end time writes its last cycle, off the int
 }
 
 TEST_CASE("history.csv: the impact columns are the validation's measure_snapshot of the same state", "[history]") {
-  const auto deck =
-      driver::load_deck(small_impact_deck(), {"output.history_every=50", "output.history_observables_every=50"});
+  const auto deck = driver::load_deck(small_impact_deck(),
+                                      {"output.history_every=50", "output.history_observables_every=50"});
   driver::Simulation<2> sim(deck);
   const fs::path dir = test::scratch("history_impact");
   auto options = quiet_run(dir);
@@ -245,10 +246,8 @@ TEST_CASE("history.csv: the impact columns are the validation's measure_snapshot
   CHECK(last[h.column("debris_front_mass")] == s.cloud.length_robust);
   CHECK(last[h.column("front_velocity")] == s.cloud.velocity_extreme);
   CHECK(last[h.column("hole_diameter")] == s.hole.width);
-  if (std::isnan(s.length_vertex))
-    CHECK(std::isnan(last[h.column("debris_front_vertex")]));
-  else
-    CHECK(last[h.column("debris_front_vertex")] == s.length_vertex);
+  if (std::isnan(s.length_vertex)) CHECK(std::isnan(last[h.column("debris_front_vertex")]));
+  else CHECK(last[h.column("debris_front_vertex")] == s.length_vertex);
 }
 
 TEST_CASE("history.csv: cases/cu_al_impact.toml has the impact columns, cases/sod.toml not", "[history]") {
@@ -267,8 +266,8 @@ TEST_CASE("history.csv: cases/cu_al_impact.toml has the impact columns, cases/so
 }
 
 TEST_CASE("history.csv: the same bytes on 1 and on 2 threads", "[history][threads]") {
-  const auto deck =
-      driver::load_deck(small_impact_deck(), {"output.history_every=1", "output.history_observables_every=7"});
+  const auto deck = driver::load_deck(small_impact_deck(),
+                                      {"output.history_every=1", "output.history_observables_every=7"});
   std::string files[2];
   for (int threads : {1, 2}) {
     const fs::path dir = test::scratch("history_threads_" + std::to_string(threads));
@@ -286,8 +285,8 @@ TEST_CASE("history.csv: the same bytes on 1 and on 2 threads", "[history][thread
 TEST_CASE("history.csv: a restart cuts the rows after its checkpoint and continues as the straight run", "[history]") {
   // rows every 7 cycles, the impact observables measured at the rows 35, 70, 105, ...: the restart from
   // cycle 80 keeps the rows to 77 and its row 84 repeats the measurement of row 70, as the straight run's
-  const auto deck =
-      driver::load_deck(small_impact_deck(), {"output.history_every=7", "output.history_observables_every=35"});
+  const auto deck = driver::load_deck(small_impact_deck(),
+                                      {"output.history_every=7", "output.history_observables_every=35"});
   const fs::path straight = test::scratch("history_straight");
   auto options = quiet_run(straight);
   options.max_steps = 200;
@@ -329,8 +328,8 @@ TEST_CASE("history.csv: a restart cuts the rows after its checkpoint and continu
 
 TEST_CASE("history.csv: the impact observables are measured at the first row after each interval, held between",
           "[history]") {
-  const auto deck =
-      driver::load_deck(small_impact_deck(), {"output.history_every=10", "output.history_observables_every=25"});
+  const auto deck = driver::load_deck(small_impact_deck(),
+                                      {"output.history_every=10", "output.history_observables_every=25"});
   const fs::path dir = test::scratch("history_held");
   auto options = quiet_run(dir);
   options.max_steps = 160;
@@ -370,7 +369,8 @@ TEST_CASE("history.csv: the deck keys refuse a negative interval and \"impact\" 
     FAIL("a negative output.history_every was taken");
   } catch (const driver::DeckError& e) {
     INFO(e.what());
-    CHECK(std::string(e.what()).find(deck.string() + ":" + std::to_string(line) + ": output.history_every") != std::string::npos);
+    CHECK(std::string(e.what()).find(deck.string() + ":" + std::to_string(line) + ": output.history_every") !=
+          std::string::npos);
   }
   const fs::path sod = SPH_SOURCE_DIR "/cases/sod.toml";
   const auto forced = driver::load_deck(sod, {"output.history_observables=\"impact\""});

@@ -63,7 +63,8 @@ def series(d, stem):
 def history_cycles(d):
     """The cycle column of DIR/history.csv."""
     lines = (d / "history.csv").read_text().splitlines()
-    return [int(l.split(",")[0]) for l in lines if not l.startswith("#")][1:]
+    rows = [l for l in lines if not l.startswith("#")][1:]  # after the column names
+    return [int(l.split(",")[0]) for l in rows]
 
 
 def start_and_signal(d, sigs, after_step):

@@ -200,6 +200,6 @@ TEST_CASE("a run into an earlier run's folder removes its stale temporaries and 
   // The new series (the start and step 2) and nothing of the old one.
   REQUIRE(pvd_entries(out / "sod.pvd") == std::vector<std::string>{"sod_000000.vtu", "sod_000001.vtu"});
   for (const std::string& vtu : pvd_entries(out / "sod.pvd")) check_readable(out / vtu, sod_particles);
-  REQUIRE(listing(out) == std::vector<std::string>{"history.csv", "notes.txt", "resolved.toml", "sod.pvd", "sod_000000.vtu",
-                                                   "sod_000001.vtu", "summary.json"});
+  REQUIRE(listing(out) == std::vector<std::string>{"history.csv", "notes.txt", "resolved.toml", "sod.pvd",
+                                                   "sod_000000.vtu", "sod_000001.vtu", "summary.json"});
 }
