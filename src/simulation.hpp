@@ -34,7 +34,7 @@ struct RunOptions {
   int threads = 0;                          ///< 0: OpenMP's default
   std::optional<long> max_steps;            ///< overrides numerics.max_steps
   std::optional<std::filesystem::path> out; ///< overrides output.directory
-  bool no_output = false;                   ///< no snapshots (summary.json still written)
+  bool no_output = false;                   ///< no snapshots (summary.json and history.csv still written)
   bool quiet = false;
   long progress_every = 100;                ///< cycles between progress lines
   /// Write a checkpoint every N cycles and at the end of the run (0: only

@@ -382,6 +382,9 @@ TEST_CASE("history.csv: the deck keys refuse a negative interval and \"impact\" 
     CHECK(std::string(e.what()).find(sod.string() + ": --set output.history_observables") != std::string::npos);
     CHECK(std::string(e.what()).find("2D") != std::string::npos);
   }
+  // a measurement interval of 0 cycles means nothing
+  CHECK_THROWS_WITH(driver::load_deck(sod, {"output.history_observables_every=0"}),
+                    Catch::Contains("output.history_observables_every"));
   // history_every = 0: no file
   const fs::path dir = test::scratch("history_off");
   auto options = quiet_run(dir);
