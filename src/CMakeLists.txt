@@ -21,7 +21,8 @@ add_custom_target(sph_build_info_generate
   BYPRODUCTS ${sph_build_info_cpp}
   COMMENT "build_info.cpp: git describe of the source tree")
 add_library(sph_driver STATIC units.cpp registry.cpp deck_schema.cpp deck.cpp initial_fields.cpp simulation.cpp run.cpp
-            checkpoints.cpp interrupt.cpp progress.cpp provenance.cpp deck_docs.cpp case_lookup.cpp plot_run.cpp)
+            checkpoints.cpp interrupt.cpp progress.cpp provenance.cpp deck_docs.cpp case_lookup.cpp plot_run.cpp
+            history.cpp impact_observables.cpp)
 # (a library of its own: the validation reports' figures record the code version too)
 add_library(sph_build_info STATIC ${sph_build_info_cpp})
 target_include_directories(sph_build_info PUBLIC ${PROJECT_SOURCE_DIR})
@@ -30,7 +31,8 @@ add_dependencies(sph_build_info sph_build_info_generate)
 set_source_files_properties(case_lookup.cpp PROPERTIES COMPILE_DEFINITIONS
                             SPH_CASES_DIR_DEFAULT="${PROJECT_SOURCE_DIR}/cases")
 target_include_directories(sph_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output sph_spawn sph_build_info tomlplusplus::tomlplusplus
+target_link_libraries(sph_driver PUBLIC sph_physics sph_neighbour sph_output sph_spawn sph_build_info sph_validation
+                      tomlplusplus::tomlplusplus
                       OpenMP::OpenMP_CXX PRIVATE muparser::muparser)
 
 add_executable(sph main.cpp)
@@ -108,7 +110,7 @@ endif()
 if(BUILD_TESTING)
   add_executable(test_driver tests/main.cpp tests/test_deck.cpp tests/test_run.cpp tests/test_smoothing_length.cpp tests/test_boundaries.cpp tests/test_output_schedule.cpp tests/test_fields.cpp
                  tests/test_checkpoint.cpp tests/test_output_faults.cpp tests/test_guards.cpp tests/test_initial_fields.cpp
-                 tests/test_progress.cpp tests/test_provenance.cpp)
+                 tests/test_progress.cpp tests/test_provenance.cpp tests/test_history.cpp)
   target_sources(test_driver PRIVATE tests/test_case_lookup.cpp)  # shipped cases, sph explain, the deck reference
   target_link_libraries(test_driver PRIVATE sph_driver Catch2::Catch2 ${VTK_LIBRARIES})
   target_compile_definitions(test_driver PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -27,6 +27,7 @@
 #include "physics/state_update.hpp"
 #include "physics/viscosity.hpp"
 #include "src/deck.hpp"
+#include "src/history.hpp"
 
 namespace sph::driver {
 
@@ -34,7 +35,7 @@ struct RunOptions {
   int threads = 0;                          ///< 0: OpenMP's default
   std::optional<long> max_steps;            ///< overrides numerics.max_steps
   std::optional<std::filesystem::path> out; ///< overrides output.directory
-  bool no_output = false;                   ///< no snapshots (summary.json still written)
+  bool no_output = false;                   ///< no snapshots (summary.json and history.csv still written)
   bool quiet = false;                       ///< no progress lines (src/progress.hpp)
   long progress_every = 0;                  ///< > 0: a plain progress line every N cycles (0: by wall time)
   /// Draw the progress as one live line (default: when stdout is a terminal).
@@ -101,6 +102,7 @@ struct RunPlan {
   std::vector<std::string> material_names;  ///< by the particles' `material` index (DIR/view.py's legend)
   std::string resolved_toml;      ///< the resolved deck (src/deck.hpp: resolved_toml)
   output::JsonObject resolved;    ///< the same for summary.json
+  HistoryPlan history;            ///< DIR/history.csv (src/history.hpp)
 };
 
 /// The run loop, compiled once per dimension. The choices that are template
