@@ -129,7 +129,7 @@ case "${1:-}" in
     install_packages
     build
     ./build/bin/sph run cases/cu_al_impact.toml --threads 2
-    echo "build.sh: open out/cu_al_impact/cu_al_impact.pvd in ParaView"
+    echo "build.sh: pictures: build/bin/sph plot out/cu_al_impact; ParaView: paraview --script=out/cu_al_impact/view.py"
     ;;
   test)
     install_packages

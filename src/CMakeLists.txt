@@ -66,6 +66,11 @@ if(BUILD_TESTING)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_interrupt.py $<TARGET_FILE:sph>
                    ${PROJECT_SOURCE_DIR}/cases ${CMAKE_CURRENT_BINARY_DIR}/interrupt_runs)
   set_tests_properties(sph_interrupt_and_restart PROPERTIES TIMEOUT 600)
+  # README.md's 5-minute tour, every command of it (src/tests/test_tour.py)
+  add_test(NAME sph_readme_tour
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tour.py $<TARGET_FILE:sph>
+                   ${PROJECT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_BINARY_DIR}/tour)
+  set_tests_properties(sph_readme_tour PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" TIMEOUT 900)
   # DIR/view.py under a stand-in for ParaView's paraview.simple (src/tests/test_view.py says why)
   add_test(NAME sph_paraview_view
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_view.py $<TARGET_FILE:sph>
