@@ -62,4 +62,39 @@ inline std::filesystem::path write_deck(const std::string& name, const std::stri
   return path;
 }
 
+/// A copper block (12 x 6) hitting a plate (40 x 5) of `plate` at 5 km/s, 272 particles to 2 us,
+/// snapshots every `interval`, in pressure form `formulation` (empty: the deck's default), as
+/// deck small_impact.toml in scratch folder `folder`.
+inline std::filesystem::path small_impact_deck(const std::string& folder, const std::string& formulation,
+                                               const std::string& plate, const std::string& interval) {
+  return write_deck(folder, "small_impact.toml", std::string(R"(
+[case]
+title = "small Cu/Al impact"
+dimension = 2
+[numerics]
+)") + (formulation.empty() ? "" : "formulation = \"" + formulation + "\"\n") + R"(end_time = "2 us"
+[output]
+interval = ")" + interval + R"("
+[[material]]
+name = "copper"
+eos = "mie_gruneisen"
+library = "copper"
+[[material]]
+name = "aluminium"
+eos = "mie_gruneisen"
+library = "aluminium"
+[[block]]
+material = "copper"
+lower = ["-1.2 mm", "0 mm"]
+count = [12, 6]
+spacing = "0.2 mm"
+velocity = ["0 m/s", "-5 km/s"]
+[[block]]
+material = ")" + plate + R"("
+lower = ["-4 mm", "-1 mm"]
+count = [40, 5]
+spacing = "0.2 mm"
+)");
+}
+
 }  // namespace sph::test

@@ -24,16 +24,13 @@ import subprocess
 import sys
 import tomllib
 
+import sph_test  # (this folder: check, fresh, finish)
+from sph_test import check, failures, finish
+
 sph, cases, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
 env.pop("SPH_CASES_DIR", None)
-failures = []
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 def sph_run(*args, extra_env=None):

@@ -29,37 +29,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A copper block (12 x 6) hitting an aluminium plate (40 x 5) at 5 km/s: an impact deck of 272 particles.
-fs::path small_impact_deck() {
-  return test::write_deck("history_deck", "small_impact.toml", R"(
-[case]
-title = "small Cu/Al impact"
-dimension = 2
-[numerics]
-end_time = "2 us"
-[output]
-interval = "0.5 us"
-[[material]]
-name = "copper"
-eos = "mie_gruneisen"
-library = "copper"
-[[material]]
-name = "aluminium"
-eos = "mie_gruneisen"
-library = "aluminium"
-[[block]]
-material = "copper"
-lower = ["-1.2 mm", "0 mm"]
-count = [12, 6]
-spacing = "0.2 mm"
-velocity = ["0 m/s", "-5 km/s"]
-[[block]]
-material = "aluminium"
-lower = ["-4 mm", "-1 mm"]
-count = [40, 5]
-spacing = "0.2 mm"
-)");
-}
+/// The small Cu/Al impact deck of 272 particles (src/tests/scratch.hpp), snapshots every 0.5 us.
+fs::path small_impact_deck() { return test::small_impact_deck("history_deck", "", "aluminium", "0.5 us"); }
 
 std::string text_of(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);

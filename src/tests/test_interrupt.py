@@ -30,21 +30,16 @@ import sys
 import json
 import xml.etree.ElementTree as ET
 
+import sph_test  # (this folder: check, fresh, finish)
+from sph_test import check, failures, finish
+
 sph, cases, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
-failures = []
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 def fresh(name):
-    d = work / name
-    shutil.rmtree(d, ignore_errors=True)
-    return d
+    return sph_test.fresh(work, name)
 
 
 def series(d, stem):
@@ -180,5 +175,4 @@ summary = json.loads((d / "summary.json").read_text())
 check(summary["steps"] > 1770 and summary["floored_values"] > 0,
       f"a floor goes past it: {summary['steps']} cycles, {summary['floored_values']} values raised")
 
-print("test_interrupt:", "FAILED " + str(len(failures)) if failures else "all passed")
-sys.exit(1 if failures else 0)
+finish("test_interrupt")

@@ -28,22 +28,17 @@ import zlib
 import matplotlib.image
 import numpy as np
 
+import sph_test  # (this folder: check, fresh, finish)
+from sph_test import check, failures, finish
+
 sph, cases, work = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 fixture = pathlib.Path(__file__).with_name("plot_history_fixture.csv")
 env = dict(os.environ, OMP_WAIT_POLICY="PASSIVE")
-failures = []
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 def fresh(name):
-    d = work / name
-    shutil.rmtree(d, ignore_errors=True)
-    return d
+    return sph_test.fresh(work, name)
 
 
 def sph_run(*args):
@@ -245,5 +240,4 @@ last_vtu.write_bytes(b"not a vtu")
 code, out, err = sph_run("plot", broken, "--field", "density")
 check(code == 1 and last_vtu.name in err, f"an unreadable snapshot: exit {code}, {err.strip()}")
 
-print("test_plot:", "FAILED " + str(len(failures)) if failures else "all passed")
-sys.exit(1 if failures else 0)
+finish("test_plot")

@@ -28,37 +28,9 @@ namespace {
 
 using test::scratch;
 
-/// A copper block (12 x 6) hitting a plate (40 x 5) of `plate` at 5 km/s.
+/// The small Cu/Al impact deck (src/tests/scratch.hpp), in the paper's or another pressure form.
 fs::path small_impact_deck(const std::string& formulation, const std::string& plate = "aluminium") {
-  return test::write_deck("run_deck_" + formulation + plate, "small_impact.toml", std::string(R"(
-[case]
-title = "small Cu/Al impact"
-dimension = 2
-[numerics]
-formulation = ")") + formulation + R"("
-end_time = "2 us"
-[output]
-interval = "0.1 us"
-[[material]]
-name = "copper"
-eos = "mie_gruneisen"
-library = "copper"
-[[material]]
-name = "aluminium"
-eos = "mie_gruneisen"
-library = "aluminium"
-[[block]]
-material = "copper"
-lower = ["-1.2 mm", "0 mm"]
-count = [12, 6]
-spacing = "0.2 mm"
-velocity = ["0 m/s", "-5 km/s"]
-[[block]]
-material = ")" + plate + R"("
-lower = ["-4 mm", "-1 mm"]
-count = [40, 5]
-spacing = "0.2 mm"
-)");
+  return test::small_impact_deck("run_deck_" + formulation + plate, formulation, plate, "0.1 us");
 }
 
 template <class Sim>

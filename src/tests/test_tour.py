@@ -19,15 +19,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import sph_test  # (this folder: check, fresh, finish)
+from sph_test import check, failures, finish
+
 sph, readme, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
 fake = Path(__file__).resolve().parent / "fake_paraview"
-failures = []
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 text = readme.read_text()

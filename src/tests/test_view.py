@@ -11,14 +11,11 @@ import sys
 import tomllib
 from pathlib import Path
 
+import sph_test  # (this folder: check, fresh, finish)
+from sph_test import check, failures, finish
+
 sph, cases, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
-failures = []
 
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAILED:", what)
 
 
 fake = Path(__file__).resolve().parent / "fake_paraview" / "paraview"  # the stand-in for paraview.simple
@@ -74,5 +71,4 @@ d = work / "no_output"
 subprocess.run([sph, "run", str(cases / "sod.toml"), "--max-steps", "3", "--quiet", "--no-output", "--out", str(d)])
 check(not (d / "view.py").exists(), "--no-output writes no view.py")
 
-print("test_view:", "FAILED " + str(len(failures)) if failures else "all passed")
-sys.exit(1 if failures else 0)
+finish("test_view")
