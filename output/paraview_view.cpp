@@ -13,14 +13,12 @@ namespace {
 std::string py(const std::string& s) {
   std::string out = "'";
   for (const unsigned char c : s) {
-    if (c == '\\' || c == '\'')
-      out += '\\', out += static_cast<char>(c);
+    if (c == '\\' || c == '\'') out += '\\', out += static_cast<char>(c);
     else if (c < 0x20 || c == 0x7f) {
       char esc[8];
       std::snprintf(esc, sizeof esc, "\\x%02x", c);
       out += esc;
-    } else
-      out += static_cast<char>(c);
+    } else out += static_cast<char>(c);
   }
   return out + "'";
 }
@@ -32,10 +30,9 @@ std::string number(double v) {
 }
 
 // Tableau's 10 categorical colours (matplotlib's tab10): distinct on screen and in print.
-const double kPalette[10][3] = {{0.122, 0.467, 0.706}, {1.000, 0.498, 0.055}, {0.173, 0.627, 0.173},
-                                {0.839, 0.153, 0.157}, {0.580, 0.404, 0.741}, {0.549, 0.337, 0.294},
-                                {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498}, {0.737, 0.741, 0.133},
-                                {0.090, 0.745, 0.812}};
+const double kPalette[10][3] = {
+    {0.122, 0.467, 0.706}, {1.000, 0.498, 0.055}, {0.173, 0.627, 0.173}, {0.839, 0.153, 0.157}, {0.580, 0.404, 0.741},
+    {0.549, 0.337, 0.294}, {0.890, 0.467, 0.761}, {0.498, 0.498, 0.498}, {0.737, 0.741, 0.133}, {0.090, 0.745, 0.812}};
 
 }  // namespace
 

@@ -38,12 +38,9 @@ std::string show_duration(double seconds) {
   char text[48];
   if (seconds < 9.95) return format("%.1f", seconds) + " s";
   const long s = std::lround(seconds);
-  if (s < 60)
-    std::snprintf(text, sizeof text, "%ld s", s);
-  else if (s < 3600)
-    std::snprintf(text, sizeof text, "%ld min %02ld s", s / 60, s % 60);
-  else
-    std::snprintf(text, sizeof text, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
+  if (s < 60) std::snprintf(text, sizeof text, "%ld s", s);
+  else if (s < 3600) std::snprintf(text, sizeof text, "%ld min %02ld s", s / 60, s % 60);
+  else std::snprintf(text, sizeof text, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
   return text;
 }
 
@@ -51,8 +48,8 @@ std::string progress_text(const ProgressState& s) {
   std::string line = "step " + std::to_string(s.step) + "  t = " + show_simulated_time(s.time) + " / " +
                      show_simulated_time(s.end_time) + " (" + format("%.1f", 100.0 * s.fraction) + " %)" +
                      "  dt = " + show_simulated_time(s.dt) + "  " + format("%.4g", s.cycles_per_second) +
-                     " cycles/s  " + std::to_string(s.particles) + " particles  elapsed " +
-                     show_duration(s.elapsed) + "  ETA " + (s.eta < 0.0 ? std::string("?") : show_duration(s.eta));
+                     " cycles/s  " + std::to_string(s.particles) + " particles  elapsed " + show_duration(s.elapsed) +
+                     "  ETA " + (s.eta < 0.0 ? std::string("?") : show_duration(s.eta));
   return line;
 }
 

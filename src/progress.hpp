@@ -21,8 +21,8 @@ namespace sph::driver {
 
 struct ProgressSettings {
   bool quiet = false;
-  bool terminal = false;        ///< redraw one live line (stdout is a terminal)
-  long every_cycles = 0;        ///< > 0: a plain line every N cycles, whatever the output is
+  bool terminal = false;  ///< redraw one live line (stdout is a terminal)
+  long every_cycles = 0;  ///< > 0: a plain line every N cycles, whatever the output is
   double redraw_seconds = 0.25;
   double log_seconds = 5.0;
   double window_seconds = 30.0;  ///< the rates (and so the ETA) are measured over this much wall time
@@ -34,10 +34,10 @@ struct ProgressState {
   double time = 0, end_time = 0, dt = 0;
   long max_steps = 0;  ///< the run's cycle limit (a very large number when it has none)
   std::size_t particles = 0;
-  double elapsed = 0;         ///< wall seconds since the run began
+  double elapsed = 0;  ///< wall seconds since the run began
   double cycles_per_second = 0;
-  double eta = -1;            ///< wall seconds to the end; < 0: not known yet
-  double fraction = 0;        ///< done, 0..1: the larger of t / end_time and the cycles' share of max_steps
+  double eta = -1;      ///< wall seconds to the end; < 0: not known yet
+  double fraction = 0;  ///< done, 0..1: the larger of t / end_time and the cycles' share of max_steps
 };
 
 /// The text of one line (no newline, no terminal codes).

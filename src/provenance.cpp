@@ -22,10 +22,8 @@ output::JsonObject Provenance::json() const {
   for (const auto& [key, value] : items) {
     if (key == "code_dirty")  // typed in JSON: a flag and a count
       o.set(key, value == "true");
-    else if (key == "threads")
-      o.set(key, std::stol(value));
-    else
-      o.set(key, value);
+    else if (key == "threads") o.set(key, std::stol(value));
+    else o.set(key, value);
   }
   return o;
 }

@@ -403,8 +403,8 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   // A restart keeps the one its run began with.
   if (!options.resume) output::write_text_atomically(dir / "resolved.toml", plan_.resolved_toml);
   // Where the results come from: in every snapshot, checkpoint and summary.json.
-  const Provenance provenance =
-      run_provenance(plan_.deck_file, plan_.resolved_toml, rates_->vectorised(), omp_get_max_threads());
+  const Provenance provenance = run_provenance(plan_.deck_file, plan_.resolved_toml, rates_->vectorised(),
+                                               omp_get_max_threads());
   std::optional<output::PvdSeries> series;
   OutputSchedule schedule(plan_.end_time, plan_.output_interval, plan_.output_times);
   result.start = physics::totals(p_);

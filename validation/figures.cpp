@@ -8,7 +8,6 @@
 #include "validation/plot.hpp"
 #include "validation/table.hpp"
 
-
 namespace sph::validation {
 
 Figure Figure::against(std::string name, double measured, std::string unit, double reference, std::string what) {

@@ -67,14 +67,17 @@ inline std::filesystem::path write_deck(const std::string& name, const std::stri
 /// deck small_impact.toml in scratch folder `folder`.
 inline std::filesystem::path small_impact_deck(const std::string& folder, const std::string& formulation,
                                                const std::string& plate, const std::string& interval) {
-  return write_deck(folder, "small_impact.toml", std::string(R"(
+  return write_deck(folder, "small_impact.toml",
+                    std::string(R"(
 [case]
 title = "small Cu/Al impact"
 dimension = 2
 [numerics]
-)") + (formulation.empty() ? "" : "formulation = \"" + formulation + "\"\n") + R"(end_time = "2 us"
+)") + (formulation.empty() ? "" : "formulation = \"" + formulation + "\"\n") +
+                        R"(end_time = "2 us"
 [output]
-interval = ")" + interval + R"("
+interval = ")" + interval +
+                        R"("
 [[material]]
 name = "copper"
 eos = "mie_gruneisen"

@@ -140,7 +140,8 @@ TEST_CASE("a disk that fills after the first snapshot: exit 1, one line, the ser
   REQUIRE(listed == std::vector<std::string>{"sod_000000.vtu"});
   for (const std::string& vtu : listed) check_readable(out / vtu, sod_particles);
   // Nothing half written: no temporary, no snapshot the .pvd does not list.
-  REQUIRE(listing(out) == std::vector<std::string>{"history.csv", "resolved.toml", "sod.pvd", "sod_000000.vtu", "view.py"});
+  REQUIRE(listing(out) ==
+          std::vector<std::string>{"history.csv", "resolved.toml", "sod.pvd", "sod_000000.vtu", "view.py"});
 }
 
 TEST_CASE("an output folder that cannot be made or written: exit 1, one line with the OS error", "[faults]") {

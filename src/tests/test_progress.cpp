@@ -48,10 +48,11 @@ TEST_CASE("progress: a live line on a terminal, redrawn at most 4 times a second
   CHECK(r.out.str().back() == '\n');
 }
 
-TEST_CASE("progress: a plain line every few seconds when output is not a terminal; every N cycles; quiet", "[progress]") {
+TEST_CASE("progress: a plain line every few seconds when output is not a terminal; every N cycles; quiet",
+          "[progress]") {
   ProgressSettings s;  // not a terminal
   FakeRun log(s, 1.0);
-  log.run(20010, 0.001, 1e-5);  // 20 s
+  log.run(20010, 0.001, 1e-5);   // 20 s
   CHECK(log.line.lines() == 5);  // at the first cycle, then 5 s, 10 s, 15 s, 20 s
   CHECK(count(log.out.str(), '\n') == 5);
   CHECK(count(log.out.str(), '\r') == 0);
@@ -96,7 +97,7 @@ TEST_CASE("progress: the ETA from the rate over the recent window", "[progress]"
   w.every_cycles = 1000;
   FakeRun slowing(w, 1.0);
   slowing.run(100000, 1e-3, 1e-6);  // 100 s at 1e-3 s/s: t = 0.1
-  slowing.run(60000, 1e-3, 1e-7);  // 60 s more at 10x fewer simulated seconds per cycle
+  slowing.run(60000, 1e-3, 1e-7);   // 60 s more at 10x fewer simulated seconds per cycle
   const std::string sl = slowing.out.str().substr(slowing.out.str().rfind("step 160000"));
   // now 1e-4 simulated s per wall s: (1 - 0.106) / 1e-4 = 8940 s = 2 h 29 min
   CHECK(sl.find("ETA 2 h 29 min") != std::string::npos);
