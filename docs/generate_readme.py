@@ -9,6 +9,9 @@ this script writes the blocks of README.md between
 
     <!-- BEGIN GENERATED: validation-table -->  ...  <!-- END GENERATED -->
     <!-- BEGIN GENERATED: gallery -->           ...  <!-- END GENERATED -->
+    <!-- BEGIN GENERATED: schemes -->           ...  <!-- END GENERATED -->
+
+(schemes: the shock reports' figures, one column per scheme of validation/schemes.toml).
 
 Usage (with Debian's /usr/bin/python3: the pictures need PIL):
     docs/generate_readme.py                    rewrite README.md's blocks from docs/figures/
@@ -35,7 +38,12 @@ GALLERY = os.path.join(ROOT, "docs", "gallery")
 CASES = os.path.join(ROOT, "validation", "cases")
 REFRESH = "/usr/bin/python3 docs/generate_readme.py --collect reports"
 MAX_PICTURE_BYTES = 200 * 1024  # keep the repository small
-BLOCKS = ("validation-table", "gallery")
+BLOCKS = ("validation-table", "gallery", "schemes")
+# The schemes table: the reports that run every scheme of validation/schemes.toml, and the columns
+# (a figure's name carries its scheme as one ", "-separated part: "L1 rho, gradh, 400").
+SCHEME_RUNS = ("sod_convergence", "strong_shock", "noh", "noh_fine")
+SCHEME_COLUMNS = (("paper", "paper (`buruchenko2002`)"), ("summation_density", "preset `summation_density`"),
+                  ("gradh", "`gradh`"))
 
 
 class BadInput(Exception):
@@ -197,9 +205,41 @@ def gallery(snapshots):
     return "\n".join(lines) + "\n"
 
 
+def schemes_table(snapshots):
+    """One row per shock figure, one column per scheme: measured (error against the exact value)."""
+    names = [name for name, _ in SCHEME_COLUMNS]
+    lines = ["| report | figure | " + " | ".join(title for _, title in SCHEME_COLUMNS) + " |",
+             "|---|---|" + "---|" * len(SCHEME_COLUMNS)]
+    for run in SCHEME_RUNS:
+        if run not in snapshots:
+            lines.append(f"| `{run}` | not run: see the validation table | " + " | " * (len(names) - 1) + " |")
+            continue
+        rows = {}  # figure without its scheme -> {scheme: figure}
+        for name, v in snapshots[run]["figures"].items():
+            parts = name.split(", ")
+            schemes = [x for x in parts if x in names]
+            if len(schemes) != 1:
+                continue  # another scheme (e.g. `summation`, the preset's two keys by hand) or no scheme
+            rows.setdefault(", ".join(x for x in parts if x != schemes[0]), {})[schemes[0]] = v
+        first = True
+        for figure, by_scheme in rows.items():
+            cells = []
+            for scheme in names:
+                v = by_scheme.get(scheme)
+                if v is None:
+                    cells.append("not run")
+                    continue
+                text = number(v["measured"]) + unit_text(v["unit"])
+                cells.append(text + (f" ({error_text(v)})" if error_text(v) else ""))
+            lines.append("| " + " | ".join(cell(c) for c in [f"`{run}`" if first else "", figure] + cells) + " |")
+            first = False
+    return "\n".join(lines) + "\n"
+
+
 def generated(readme, snapshots):
-    """README text with both blocks replaced."""
-    contents = {"validation-table": validation_table(snapshots), "gallery": gallery(snapshots)}
+    """README text with every block replaced."""
+    contents = {"validation-table": validation_table(snapshots), "gallery": gallery(snapshots),
+                "schemes": schemes_table(snapshots)}
     for block in BLOCKS:
         pattern = re.compile(
             r"(<!-- BEGIN GENERATED: " + re.escape(block) + r" -->\n).*?(<!-- END GENERATED -->)", re.S

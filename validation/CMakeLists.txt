@@ -66,6 +66,8 @@ if(BUILD_TESTING)
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/generate_readme.py --check)
   # ... and the check itself fails on a README whose table was edited by hand
   file(READ ${PROJECT_SOURCE_DIR}/README.md readme_text)
+  # (re-read when README.md changes: a copy from an older README would fail for the wrong reason)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
   string(REPLACE "<!-- BEGIN GENERATED: validation-table -->"
                  "<!-- BEGIN GENERATED: validation-table -->\n| hand-edited | row |" readme_text "${readme_text}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/README_hand_edited.md "${readme_text}")
