@@ -2,6 +2,8 @@
 
 #include <vtksys/MD5.h>
 
+#include <ctime>
+
 namespace sph::output {
 
 std::string md5_hex(const std::string& bytes) {
@@ -12,6 +14,15 @@ std::string md5_hex(const std::string& bytes) {
   vtksysMD5_FinalizeHex(md5, hex);
   vtksysMD5_Delete(md5);
   return std::string(hex, 32);
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
 }
 
 }  // namespace sph::output

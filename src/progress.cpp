@@ -76,7 +76,6 @@ ProgressState ProgressLine::state(long step, double time, double dt, double wall
   s.time = time;
   s.end_time = end_time_;
   s.dt = dt;
-  s.max_steps = max_steps_;
   s.particles = particles_;
   s.elapsed = wall;
   const Sample& old = window_.front();

@@ -32,7 +32,6 @@ struct ProgressSettings {
 struct ProgressState {
   long step = 0;
   double time = 0, end_time = 0, dt = 0;
-  long max_steps = 0;  ///< the run's cycle limit (a very large number when it has none)
   std::size_t particles = 0;
   double elapsed = 0;  ///< wall seconds since the run began
   double cycles_per_second = 0;

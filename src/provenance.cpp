@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <ctime>
 #include <fstream>
 #include <stdexcept>
 
@@ -39,15 +38,6 @@ std::string host_cpu() {
   return "unknown";
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
-
 Provenance run_provenance(const std::string& deck_file, const std::string& resolved_toml, bool vector_rows,
                           int threads) {
   const BuildInfo& b = build_info();
@@ -66,7 +56,7 @@ Provenance run_provenance(const std::string& deck_file, const std::string& resol
              {"threads", std::to_string(threads)},
              {"host", host},
              {"host_cpu", host_cpu()},
-             {"start_time", utc_now()},
+             {"start_time", output::utc_now()},
              {"deck", deck_file},
              {"resolved_deck_md5", output::md5_hex(resolved_toml)}};
   return p;

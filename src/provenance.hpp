@@ -28,7 +28,5 @@ Provenance run_provenance(const std::string& deck_file, const std::string& resol
 
 /// The first "model name" of /proc/cpuinfo ("unknown" where there is none).
 std::string host_cpu();
-/// Now, in UTC, ISO 8601 to the second: 2026-12-16T12:34:56Z.
-std::string utc_now();
 
 }  // namespace sph::driver

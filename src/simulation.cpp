@@ -96,7 +96,6 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
   plan_.stem = deck.file.stem().string();
   plan_.deck_file = deck.file.string();
   plan_.title = deck.title;
-  for (const MaterialSpec& m : deck.materials) plan_.material_names.push_back(m.name);
   plan_.resolved_toml = resolved_toml(deck);
   plan_.resolved = resolved_json(deck);
   plan_.history = history_plan(deck);
@@ -373,7 +372,7 @@ output::ParaViewView Simulation<Dim>::paraview_view(const std::filesystem::path&
   v.folder = std::filesystem::absolute(dir);
   v.title = plan_.title.empty() ? plan_.stem : plan_.title;
   v.dim = Dim;
-  v.categories = plan_.material_names;
+  v.categories = material_names_;
   // splats of radius spacing / sqrt(2), the median spacing (m/rho)^(1/d): circles that cover a square
   // lattice without gaps (half the spacing left a diamond pattern at full view, seen in ParaView 5.11)
   std::vector<double> spacing(p_.real());

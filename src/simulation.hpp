@@ -99,7 +99,6 @@ struct RunPlan {
   std::vector<double> output_times;
   std::string stem;   ///< the deck file's stem: file names of the series
   std::string deck_file, title;
-  std::vector<std::string> material_names;  ///< by the particles' `material` index (DIR/view.py's legend)
   std::string resolved_toml;      ///< the resolved deck (src/deck.hpp: resolved_toml)
   output::JsonObject resolved;    ///< the same for summary.json
   HistoryPlan history;            ///< DIR/history.csv (src/history.hpp)
@@ -166,7 +165,7 @@ class Simulation {
 
   CycleSettings settings_;
   RunPlan plan_;
-  std::vector<std::string> material_names_;  ///< for messages
+  std::vector<std::string> material_names_;  ///< by the particles' `material` index: messages, view.py's legend
   physics::Particles<Dim> p_;
   std::vector<physics::EquationOfState> eos_;
   std::vector<physics::SpallCutoff> spall_;

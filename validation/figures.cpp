@@ -1,8 +1,8 @@
 #include "validation/figures.hpp"
 
 #include <cmath>
-#include <ctime>
 
+#include "output/digest.hpp"
 #include "output/summary_json.hpp"
 #include "src/build_info.hpp"
 #include "validation/plot.hpp"
@@ -74,14 +74,8 @@ void Figures::write(const std::filesystem::path& dir, const std::vector<std::str
                     int threads) const {
   using output::JsonObject;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  char date[32];
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-
   JsonObject provenance;
-  provenance.set("date", date);
+  provenance.set("date", output::utc_now());
   provenance.set("source", source_describe());
   // decks as one string: JsonObject holds no arrays of strings
   std::string deck_list;
