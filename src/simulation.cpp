@@ -508,10 +508,10 @@ RunResult<Dim> Simulation<Dim>::run(const RunOptions& options) {
   progress_settings.terminal = options.progress_live.value_or(isatty(STDOUT_FILENO) == 1);
   ProgressLine progress(std::cout, progress_settings, plan_.end_time, max_steps, step_, time_, p_.real());
   if (!options.quiet)  // before the first cycle, which on a large deck may take a while
-    std::cout << plan_.stem << ": " << p_.real() << " particles (" << Dim << "D), "
-              << provenance.at("threads") << " threads, " << provenance.at("pair_rows") << " pair rows, "
-              << (step_ > 0 ? "from cycle " + std::to_string(step_) + " " : std::string()) << "to t = "
-              << show_simulated_time(plan_.end_time) << "; writing " << dir.string() << "\n"
+    std::cout << plan_.stem << ": " << p_.real() << " particles (" << Dim << "D), " << provenance.at("threads")
+              << " threads, " << provenance.at("pair_rows") << " pair rows, "
+              << (step_ > 0 ? "from cycle " + std::to_string(step_) + " " : std::string())
+              << "to t = " << show_simulated_time(plan_.end_time) << "; writing " << dir.string() << "\n"
               << std::flush;
   double last_dt = 0.0;
   try {
