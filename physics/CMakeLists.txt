@@ -13,7 +13,7 @@ if(SPH_AVX512)
 endif()
 
 if(BUILD_TESTING)
-  add_executable(test_physics tests/main.cpp tests/test_kernel.cpp tests/test_eos.cpp tests/test_equations.cpp tests/test_tension.cpp tests/test_density.cpp tests/test_viscosity.cpp tests/test_gradh.cpp tests/test_strength.cpp)
+  add_executable(test_physics tests/main.cpp tests/test_kernel.cpp tests/test_eos.cpp tests/test_equations.cpp tests/test_tension.cpp tests/test_density.cpp tests/test_viscosity.cpp tests/test_gradh.cpp tests/test_strength.cpp tests/test_damage.cpp)
   target_link_libraries(test_physics PRIVATE sph_physics Catch2::Catch2)
   catch_discover_tests(test_physics PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endif()

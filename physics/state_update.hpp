@@ -18,7 +18,8 @@
 namespace sph::physics {
 
 /// Pressure and sound speed of every particle from its material's EOS, then
-/// the material's spall cut-off (physics/spall.hpp) if it has one; `dt` is
+/// the material's spall cut-off (physics/spall.hpp) if it has one (a failed
+/// particle of a material without one, failed by damage, gets max(P, 0)); `dt` is
 /// the step this evaluation ends (0 for one inside a step), which advances
 /// the cut-off's clock of a particle in tension by dt c / h. The variant is
 /// visited once per material, so the per-particle loop is a direct call the
@@ -40,8 +41,9 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
           for (std::size_t i = 0; i < n; ++i) {
             if (p.material[i] != static_cast<std::int64_t>(k)) continue;
             const EosState s = eos(p.rho[i], p.e[i]);
+            // A failed particle (by the cut-off or the damage model, physics/damage.hpp) takes no tension.
             p.pressure[i] = cut ? spall.apply(s.pressure, p.failed[i], p.spall_clock[i], dt * s.sound_speed / p.h[i])
-                                : s.pressure;
+                                : (p.failed[i] != 0.0 ? std::max(s.pressure, 0.0) : s.pressure);
             p.sound_speed[i] = s.sound_speed;
           }
         },

@@ -24,7 +24,8 @@
 //        Courant step and the viscosity take it in place of the bulk c where
 //        the material carries shear (Y > 0)
 // Y = 0 (S = 0: no shear) where the material is melted (T >= T_melt) or the
-// spall cut-off has failed the particle (physics/spall.hpp).
+// particle has failed: by the spall cut-off (physics/spall.hpp) or by the
+// damage model (physics/damage.hpp, (D1)-(D3), accumulated in apply_yield).
 //
 // Out of plane. The table holds S in Dim dimensions; the strain is uniaxial
 // (1D) or plane (2D), so eps_zz (and eps_yy in 1D) is 0, Omega has no
@@ -44,6 +45,7 @@
 #include <Eigen/Core>
 
 #include "physics/choice.hpp"
+#include "physics/damage.hpp"
 #include "physics/particles.hpp"
 #include "physics/sym_tensor.hpp"
 
@@ -85,11 +87,18 @@ struct Strength {
   double room_temperature = 293.0;                                       ///< T_room [K]
   double melting_temperature = std::numeric_limits<double>::infinity();  ///< T_melt [K]
   double specific_heat = std::numeric_limits<double>::infinity();        ///< c_v [J/kg/K]
+  Damage damage;  ///< the fracture model (D1)-(D3), none by default (physics/damage.hpp)
 
   bool active() const { return model != Model::none; }
 
   /// (S8)
   double temperature(double e) const { return room_temperature + std::max(e, 0.0) / specific_heat; }
+  /// T* of (S7) and (D1), clamped to [0, 1].
+  double homologous_temperature(double e) const {
+    return std::clamp((temperature(e) - room_temperature) / (melting_temperature - room_temperature), 0.0, 1.0);
+  }
+  /// eps_dot* of (S7) and (D1): the rate over eps_dot_0, at least 1 (no strengthening below eps_dot_0).
+  double rate_ratio(double eps_dot_eq) const { return std::max(eps_dot_eq / reference_strain_rate, 1.0); }
 
   /// The flow stress Y for plastic strain eps_p, equivalent strain rate
   /// eps_dot_eq [1/s] and specific internal energy e; 0 when melted.
@@ -98,15 +107,15 @@ struct Strength {
     if (T >= melting_temperature) return 0.0;
     if (model != Model::johnson_cook) return yield_stress;  // (S6)
     const double hardening = yield_stress + hardening_modulus * std::pow(std::max(eps_p, 0.0), hardening_exponent);
-    const double rate = 1.0 + strain_rate_coefficient * std::log(std::max(eps_dot_eq / reference_strain_rate, 1.0));
-    const double T_star = std::clamp((T - room_temperature) / (melting_temperature - room_temperature), 0.0, 1.0);
-    return hardening * rate * (1.0 - std::pow(T_star, thermal_softening_exponent));  // (S7)
+    const double rate = 1.0 + strain_rate_coefficient * std::log(rate_ratio(eps_dot_eq));
+    return hardening * rate * (1.0 - std::pow(homologous_temperature(e), thermal_softening_exponent));  // (S7)
   }
 };
 
 /// The named entry `name` of physics/strength.cpp's table (copper, aluminium,
 /// zinc), each value with its source there; the yield stress is Y0 for von
-/// Mises, A for Johnson-Cook (out.model must be set first). An entry without
+/// Mises, A for Johnson-Cook (out.model must be set first), and the
+/// Johnson-Cook fracture constants D1-D5 go to out.damage. An entry without
 /// Johnson-Cook constants (zinc) gives NaN for them. False for an unknown name.
 bool strength_library(const std::string& name, Strength& out);
 
@@ -177,24 +186,31 @@ struct StrengthFields {
   std::vector<double>* von_mises;            ///< sigma_eq after the return [Pa], derived, in snapshots
   std::vector<double>*
       flow_stress;  ///< Y of the last return [Pa] (0: no shear: melted, failed, a fluid), derived, in snapshots
-  std::vector<double>* shear_modulus;  ///< G of the particle's material [Pa], constant
+  std::vector<double>* shear_modulus;     ///< G of the particle's material [Pa], constant
+  std::vector<double>* damage = nullptr;  ///< D of (D2), history, in snapshots (runs with a damage model only)
 };
 
+/// `with_damage`: some material has a damage model, and the table carries D.
 template <int Dim>
-StrengthFields<Dim> add_strength_fields(Particles<Dim>& p) {
+StrengthFields<Dim> add_strength_fields(Particles<Dim>& p, bool with_damage = false) {
   return {&p.template add_field<double>("plastic_strain", "-", Role::history, true),
           &p.template add_field<double>("strain_rate", "1/s", Role::derived, false),
           &p.template add_field<double>("plastic_strain_rate", "1/s", Role::history, true),
           &p.template add_field<double>("von_mises_stress", "Pa", Role::derived, true),
           &p.template add_field<double>("flow_stress", "Pa", Role::derived, true),
-          &p.template add_field<double>("shear_modulus", "Pa", Role::constant, false)};
+          &p.template add_field<double>("shear_modulus", "Pa", Role::constant, false),
+          with_damage ? &p.template add_field<double>("damage", "-", Role::history, true) : nullptr};
 }
 /// The same fields of a table that has them (after a restart or a copy).
 template <int Dim>
 StrengthFields<Dim> strength_fields(Particles<Dim>& p) {
-  return {&p.template field<double>("plastic_strain"),      &p.template field<double>("strain_rate"),
-          &p.template field<double>("plastic_strain_rate"), &p.template field<double>("von_mises_stress"),
-          &p.template field<double>("flow_stress"),         &p.template field<double>("shear_modulus")};
+  return {&p.template field<double>("plastic_strain"),
+          &p.template field<double>("strain_rate"),
+          &p.template field<double>("plastic_strain_rate"),
+          &p.template field<double>("von_mises_stress"),
+          &p.template field<double>("flow_stress"),
+          &p.template field<double>("shear_modulus"),
+          p.has_field("damage") ? &p.template field<double>("damage") : nullptr};
 }
 
 /// (S6)-(S7) over the real particles: S on the yield surface of its flow
@@ -202,8 +218,11 @@ StrengthFields<Dim> strength_fields(Particles<Dim>& p) {
 /// At a step's end (`step` > 0, the step's length) the plastic strain grows by
 /// (sigma_eq - Y)/(3G) (S6) where Y > 0 (not in melt or failed material), and
 /// the plastic strain rate is that growth over the step; inside a step
-/// (`step` = 0: the predicted state) only S is returned. Per-particle work
-/// only: bitwise the same for any thread count.
+/// (`step` = 0: the predicted state) only S is returned. With a damage
+/// field, the step's end also accumulates D (D2) at the triaxiality -P/Y of
+/// the end state, fails the particle at D = 1 (D3; S = 0 at once), and sets
+/// D = 1 where the spall cut-off has failed it. Per-particle work only:
+/// bitwise the same for any thread count.
 template <int Dim>
 void apply_yield(Particles<Dim>& p, const StrengthFields<Dim>& f, const std::vector<Strength>& strength_of_material,
                  double step) {
@@ -213,6 +232,7 @@ void apply_yield(Particles<Dim>& p, const StrengthFields<Dim>& f, const std::vec
   const std::vector<double>& rate = *f.strain_rate;
   std::vector<double>& sigma_eq = *f.von_mises;
   std::vector<double>& Y_of = *f.flow_stress;
+  std::vector<double>* const damage = f.damage;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Strength& m = strength_of_material[static_cast<std::size_t>(p.material[i])];
@@ -224,6 +244,22 @@ void apply_yield(Particles<Dim>& p, const StrengthFields<Dim>& f, const std::vec
                                                                             : 0.0;
       eps_p[i] += d_eps_p;
       plastic_rate[i] = d_eps_p / step;
+      if (damage) {
+        double& D = (*damage)[i];
+        if (m.damage.active() && d_eps_p > 0.0) {
+          const double sigma_star = -p.pressure[i] / Y;  // (D1)'s triaxiality, sigma_eq = Y on the yield surface
+          const double eps_f = m.damage.fracture_strain(sigma_star, m.rate_ratio(plastic_rate[i]),
+                                                        m.homologous_temperature(p.e[i]));
+          D = Damage::accumulate(D, d_eps_p, eps_f);  // (D2)
+          if (D >= 1.0) {                             // (D3)
+            p.failed[i] = 1.0;
+            p.S[i] = SymTensor<Dim>::Zero();
+            sigma_eq[i] = Y_of[i] = 0.0;
+            continue;
+          }
+        }
+        if (p.failed[i] != 0.0) D = 1.0;  // failed by the spall cut-off
+      }
     }
     sigma_eq[i] = std::min(before, Y);
     Y_of[i] = Y;

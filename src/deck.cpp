@@ -356,8 +356,10 @@ class TableReader {
 
   Entry read() {
     reject_undeclared();
-    for (const KeySpec* k : specs_)  // the selectors first: they decide which keys apply
-      if (is_selector(*k)) take(*k);
+    // The selectors first: they decide which keys apply. A selector may itself apply only with
+    // an earlier one (material.damage with material.strength): in declaration order.
+    for (const KeySpec* k : specs_)
+      if (is_selector(*k) && applies(*k)) take(*k);
     reject_inapplicable();
     for (const KeySpec* k : specs_)
       if (!is_selector(*k) && applies(*k)) take(*k);
@@ -676,6 +678,13 @@ void bind_material(const Entry& e, Deck& d) {
   e.assign("room_temperature", m.strength.room_temperature);
   e.assign("melting_temperature", m.strength.melting_temperature);
   e.assign("specific_heat", m.strength.specific_heat);
+  if (e.has("damage"))
+    m.strength.damage.model = static_cast<physics::Damage::Model>(damage_models().index(e.text("damage")));
+  e.assign("fracture_d1", m.strength.damage.d1);
+  e.assign("fracture_d2", m.strength.damage.d2);
+  e.assign("fracture_d3", m.strength.damage.d3);
+  e.assign("fracture_d4", m.strength.damage.d4);
+  e.assign("fracture_d5", m.strength.damage.d5);
   e.assign("energy_floor", m.floor.energy);
   e.assign("density_floor", m.floor.density);
   e.assign("reference_density", m.reference_density);  // the EOS's rho0 (isothermal, Mie-Gruneisen)

@@ -40,6 +40,21 @@ DeriveRule from_strength_library(double physics::Strength::*member, bool needed)
   };
 }
 
+// A Johnson-Cook fracture constant D1-D5 from material.strength_library (physics/strength.cpp);
+// without a library the key is required.
+DeriveRule from_fracture_library(double physics::Damage::*member) {
+  return [member](const Entry& e, const Deck&) -> Derived {
+    physics::Strength s;
+    s.model = physics::Strength::Model::johnson_cook;
+    if (!e.has("strength_library") || !physics::strength_library(e.text("strength_library"), s))
+      return {std::nullopt, "no strength_library to take it from"};
+    if (std::isnan(s.damage.*member))
+      return {std::nullopt,
+              "strength_library '" + e.text("strength_library") + "' has no Johnson-Cook fracture constants"};
+    return {DeckValue(s.damage.*member), ""};
+  };
+}
+
 DeriveRule from_library(double physics::MieGruneisen::*member) {
   return [member](const Entry& e, const Deck&) -> Derived {
     physics::MieGruneisen mg;
@@ -344,6 +359,31 @@ std::vector<KeySpec> declare_keys() {
           .range(above(0))
           .when("strength", {"von_mises", "johnson_cook"})
           .doc("c_v of the temperature (S8); absent without a library: no heating (T = room_temperature)"),
+      choice("material", "damage", damage_models())
+          .when("strength", {"von_mises", "johnson_cook"})
+          .doc("fracture model of a solid (physics/damage.hpp): D accumulates from the plastic strain, D = 1 "
+               "fails the particle (no shear, no tension); beside it, minimum_pressure stays the tensile "
+               "(spall) criterion"),
+      key("material", "fracture_d1", T::number)
+          .derived("from strength_library", from_fracture_library(&physics::Damage::d1))
+          .when("damage", "johnson_cook")
+          .doc("D1 of (D1): the fracture strain's constant term"),
+      key("material", "fracture_d2", T::number)
+          .derived("from strength_library", from_fracture_library(&physics::Damage::d2))
+          .when("damage", "johnson_cook")
+          .doc("D2 of (D1): the triaxiality term's factor"),
+      key("material", "fracture_d3", T::number)
+          .derived("from strength_library", from_fracture_library(&physics::Damage::d3))
+          .when("damage", "johnson_cook")
+          .doc("D3 of (D1): the triaxiality exponent (sigma* = -P / sigma_eq)"),
+      key("material", "fracture_d4", T::number)
+          .derived("from strength_library", from_fracture_library(&physics::Damage::d4))
+          .when("damage", "johnson_cook")
+          .doc("D4 of (D1): the strain-rate factor"),
+      key("material", "fracture_d5", T::number)
+          .derived("from strength_library", from_fracture_library(&physics::Damage::d5))
+          .when("damage", "johnson_cook")
+          .doc("D5 of (D1): the temperature factor"),
       key("material", "energy_floor", T::number, Q::specific_energy)
           .optional(
               "none: below 0 stops the run (exit 3) with the last good state written, for an ideal gas (e from 0)")

@@ -121,17 +121,32 @@ const ChoiceFamily& strength_models() {
   return f;
 }
 
+const ChoiceFamily& damage_models() {
+  static const ChoiceFamily f{"material.damage", choices_of<physics::DamageModels>()};
+  return f;
+}
+
 const ChoiceFamily& artificial_stress_forms() {
   static const ChoiceFamily f{"artificial_stress.form", choices_of<physics::ArtificialStressForms>()};
   return f;
 }
 
 const std::vector<const ChoiceFamily*>& families() {
-  static const std::vector<const ChoiceFamily*> all{
-      &kernels(),         &pressure_forms(),         &symmetrisations(), &smoothing_length_rules(),
-      &density_modes(),   &equations_of_state(),     &boundary_types(),  &block_shapes(),
-      &block_lattices(),  &perturbations(),          &schemes(),         &spall_models(),
-      &strength_models(), &artificial_stress_forms()};
+  static const std::vector<const ChoiceFamily*> all{&kernels(),
+                                                    &pressure_forms(),
+                                                    &symmetrisations(),
+                                                    &smoothing_length_rules(),
+                                                    &density_modes(),
+                                                    &equations_of_state(),
+                                                    &boundary_types(),
+                                                    &block_shapes(),
+                                                    &block_lattices(),
+                                                    &perturbations(),
+                                                    &schemes(),
+                                                    &spall_models(),
+                                                    &strength_models(),
+                                                    &damage_models(),
+                                                    &artificial_stress_forms()};
   return all;
 }
 

@@ -56,6 +56,7 @@ const ChoiceFamily& block_lattices();
 const ChoiceFamily& perturbations();
 const ChoiceFamily& spall_models();
 const ChoiceFamily& strength_models();
+const ChoiceFamily& damage_models();
 const ChoiceFamily& artificial_stress_forms();
 
 /// Every family, in the order `sph keys` lists them.

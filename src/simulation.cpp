@@ -111,8 +111,10 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
     energy_from_zero_.push_back(std::visit([](const auto& eos) { return eos.energy_from_zero; }, m.eos));
     check_energy_ = check_energy_ || energy_from_zero_.back();
   }
-  if (p_.strength) {  // the history and constants of (S2)-(S8), per particle
-    strength_fields_ = physics::add_strength_fields(p_);
+  if (p_.strength) {  // the history and constants of (S2)-(S8) (and D of (D2)), per particle
+    const bool damage = std::any_of(strength_.begin(), strength_.end(),
+                                    [](const physics::Strength& s) { return s.damage.active(); });
+    strength_fields_ = physics::add_strength_fields(p_, damage);
     for (std::size_t i = 0; i < p_.real(); ++i)
       (*strength_fields_.shear_modulus)[i] = strength_[static_cast<std::size_t>(p_.material[i])].shear_modulus;
   }

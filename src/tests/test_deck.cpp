@@ -773,6 +773,34 @@ TEST_CASE("deck: a material's strength: the library's values, given values, and 
                     Catch::Contains("material.0.room_temperature") && Catch::Contains("K"));
 }
 
+TEST_CASE("deck: a material's damage model: the library's D1-D5, given values, and decks refused", "[deck][damage]") {
+  TempDir tmp;
+  const fs::path file = tmp.write("valid.toml", kValid1D);
+  const Deck cu = load_deck(file, {"material.0.strength=johnson_cook", "material.0.strength_library=copper",
+                                   "material.0.damage=johnson_cook", "material.0.fracture_d4=0.02"});
+  const sph::physics::Damage& d = cu.materials[0].strength.damage;
+  CHECK(d.model == sph::physics::Damage::Model::johnson_cook);
+  CHECK(d.d1 == Approx(0.54));  // Johnson & Cook (1985) OFHC copper
+  CHECK(d.d2 == Approx(4.89));
+  CHECK(d.d3 == Approx(-3.03));
+  CHECK(d.d4 == 0.02);  // given over the library's 0.014
+  CHECK(d.d5 == Approx(1.12));
+  const Deck al = load_deck(file, {"material.0.strength=von_mises", "material.0.strength_library=aluminium",
+                                   "material.0.damage=johnson_cook"});
+  CHECK(al.materials[0].strength.damage.d1 == Approx(-0.77));  // Lesuer et al. (2001) 6061-T6
+  CHECK_FALSE(load_deck(file, {"material.0.strength=von_mises", "material.0.strength_library=aluminium"})
+                  .materials[0]
+                  .strength.damage.active());  // no damage by default
+  CHECK_THROWS_WITH(load_deck(file, {"material.0.damage=johnson_cook"}),
+                    Catch::Contains("material.0.damage"));  // a fluid has no plastic strain to fail by
+  CHECK_THROWS_WITH(load_deck(file, {"material.0.strength=von_mises", "material.0.strength_library=zinc",
+                                     "material.0.damage=johnson_cook"}),
+                    Catch::Contains("material.0.fracture_d1") && Catch::Contains("no Johnson-Cook fracture"));
+  CHECK_THROWS_WITH(load_deck(file, {"material.0.strength=von_mises", "material.0.strength_library=copper",
+                                     "material.0.fracture_d1=0.5"}),
+                    Catch::Contains("material.0.fracture_d1"));  // a constant of a model not chosen
+}
+
 TEST_CASE("deck: the Wendland C2 kernel is a 2D/3D choice, with either symmetrisation", "[deck]") {
   TempDir tmp;
   const fs::path file = tmp.write("valid.toml", kValid1D);  // a 1D deck
