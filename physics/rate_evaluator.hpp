@@ -54,6 +54,8 @@ class RateEvaluator {
   virtual void set_vectorised(bool on) = 0;
   /// The continuity form of the pair rates: the paper's (3) (false) or the standard (3') (true).
   virtual void set_standard_continuity(bool on) = 0;
+  /// The strength pass's velocity gradient: (S3) (false) or normalised (S3n) (true).
+  virtual void set_normalised_velocity_gradient(bool on) = 0;
 };
 
 /// The names of one combination, as the deck gives them (resolved by the registry).

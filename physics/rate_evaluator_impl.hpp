@@ -42,6 +42,7 @@ class Rates final : public RateEvaluator<Dim> {
   bool vectorised() const override { return pair_.vectorised(); }
   void set_vectorised(bool on) override { pair_.set_vectorised(on); }
   void set_standard_continuity(bool on) override { pair_.set_standard_continuity(on); }
+  void set_normalised_velocity_gradient(bool on) override { strength_.set_normalised_gradient(on); }
 
  private:
   PairRates<Dim, Kernel, MonaghanViscosity, Form, Symmetrisation> pair_;

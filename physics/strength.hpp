@@ -148,6 +148,13 @@ struct DeviatoricRate {
   double equivalent_strain_rate;  ///< sqrt(2/3 eps':eps') [1/s], the rate of (S7)
 };
 
+/// S:eps, eps = (L + L^T)/2 (the out-of-plane eps being 0): the work of (S5) per unit volume.
+template <int Dim>
+double stress_power(const SymTensor<Dim>& S, const Eigen::Matrix<double, Dim, Dim>& L) {
+  const Eigen::Matrix<double, Dim, Dim> eps = 0.5 * (L + L.transpose());
+  return (S.matrix().array() * eps.array()).sum();
+}
+
 template <int Dim>
 DeviatoricRate<Dim> deviatoric_rate(const Eigen::Matrix<double, Dim, Dim>& L, const SymTensor<Dim>& S, double G) {
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
@@ -162,7 +169,7 @@ DeviatoricRate<Dim> deviatoric_rate(const Eigen::Matrix<double, Dim, Dim>& L, co
       out.dS_dt(a, b) = 2.0 * G * eps_dev + jaumann(a, b);  // (S2)
       eps_dev2 += (a == b ? 1.0 : 2.0) * eps_dev * eps_dev;
     }
-  out.work = (s.array() * eps.array()).sum();  // S:eps, the out-of-plane eps being 0
+  out.work = stress_power(S, L);
   out.equivalent_strain_rate = std::sqrt(2.0 / 3.0 * eps_dev2);
   return out;
 }

@@ -5,6 +5,16 @@
 //   (S4) dv_i/dt += sum_j m_j (a_i b_j S_i + a_j b_i S_j) . grad_i W_ij
 //   (S5) de_i/dt += (1/rho_i) S_i : eps_i
 //   then (S2) dS_i/dt from L_i (deviatoric_rate).
+//   (S3n) numerics.velocity_gradient = "normalised": L_i <- L_i M_i^-1,
+//        M_i = -c_i sum_j m_j b_j x_ij (x) grad_i W_ij, the same sum over positions,
+//        so that a linear velocity field gives its gradient exactly, also where the
+//        kernel is truncated at a free surface (Randles & Libersky 1996, CMAME 139,
+//        375, the normalisation of the gradient; Bonet & Lok 1999, CMAME 180, 97,
+//        eq. 24). Where det M_i < 0.1 (a particle with too few neighbours to span
+//        Dim directions) the (S3) sum is kept. M_i = I in a full neighbourhood of a
+//        lattice up to the sum's error. The normalised L drives (S2) and the strain
+//        rate; the work (S5) keeps the (S3) sum's L, so energy stays exactly
+//        conserved (the normalised gradient has no symmetric pair to balance it).
 // The per-particle factors follow the deck's pressure form, so that the
 // deviatoric stress enters as the pressure does (sigma = -P I + S, (S1)):
 //   paper  (eqs. 4-5 as printed):  a = 1/rho^2, b = 1,      c = 1/rho
@@ -118,9 +128,24 @@ SymTensor<Dim> tensile_artificial_stress(const SymTensor<Dim>& sigma, double rho
   return R;
 }
 
+/// How the velocity gradient (S3) is summed (numerics.velocity_gradient).
+struct SphVelocityGradient {
+  static constexpr Choice choice{"sph", "the SPH sum (S3), as Libersky & Petschek and Gray, Monaghan & Swift write it"};
+};
+struct NormalisedVelocityGradient {
+  static constexpr Choice choice{
+      "normalised",
+      "(S3n): the sum times the inverse of the same sum over positions (Randles & Libersky 1996; Bonet & Lok "
+      "1999): exact for a linear field, also at free surfaces"};
+};
+using VelocityGradients = TypeList<SphVelocityGradient, NormalisedVelocityGradient>;
+
 template <int Dim, class Kernel, class Form, class Symmetrisation>
 class StrengthRates {
  public:
+  /// (S3n) on (true) or the plain (S3) sum (false, the default).
+  void set_normalised_gradient(bool on) { normalised_ = on; }
+
   using Vec = typename Particles<Dim>::Vec;
   using Tensor = SymTensor<Dim>;
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
@@ -162,6 +187,7 @@ class StrengthRates {
       }
       const double inverse_reference = tensor ? artificial.template inverse_reference<Kernel>() : 0.0;
       const double support = Kernel::support;
+      const bool normalised = normalised_;
       accumulate_symmetric(
           pairs, n, all, own_, slots_, [](std::size_t, Terms&) {},
           [&](std::size_t i, std::size_t j, Terms& on_i, Terms& on_j) {
@@ -186,14 +212,26 @@ class StrengthRates {
             const Matrix gradient = v_ij * grad_W.transpose();  // (S3): v_ij (x) grad_i W_ij = v_ji (x) grad_j W_ji
             on_i.gradient += (p.m[j] * b_[j]) * gradient;
             on_j.gradient += (p.m[i] * b_[i]) * gradient;
+            if (normalised) {  // (S3n): x_ij (x) grad_i W_ij = x_ji (x) grad_j W_ji
+              const Matrix positions = x_ij * grad_W.transpose();
+              on_i.positions += (p.m[j] * b_[j]) * positions;
+              on_j.positions += (p.m[i] * b_[i]) * positions;
+            }
           },
           [&](std::size_t i, const Terms& sum) {
-            const Matrix L = -(a_[i] * p.rho[i]) * sum.gradient;  // (S3), c_i = a_i rho_i
-            const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L, p.S[i], shear_modulus[i]);
-            p.dv_dt[i] += sum.acceleration;                // (S4)
-            p.de_dt[i] += d.work / p.rho[i] + sum.energy;  // (S5), (T5)
-            p.dS_dt[i] = d.dS_dt;                          // (S2)
-            strain_rate[i] = d.equivalent_strain_rate;     // (S7)'s rate
+            const double c_i = a_[i] * p.rho[i];
+            const Matrix L = -c_i * sum.gradient;  // (S3)
+            Matrix L_normalised = L;
+            if (normalised) {
+              const Matrix M = -c_i * sum.positions;
+              if (M.determinant() >= min_determinant) L_normalised = L * M.inverse();  // (S3n)
+            }
+            const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L_normalised, p.S[i], shear_modulus[i]);
+            const double work = normalised ? stress_power(p.S[i], L) : d.work;  // S:eps of (S3)
+            p.dv_dt[i] += sum.acceleration;                                     // (S4)
+            p.de_dt[i] += work / p.rho[i] + sum.energy;                         // (S5), (T5)
+            p.dS_dt[i] = d.dS_dt;                                               // (S2)
+            strain_rate[i] = d.equivalent_strain_rate;                          // (S7)'s rate
           });
     }
   }
@@ -202,13 +240,17 @@ class StrengthRates {
   struct Terms {
     Vec acceleration = Vec::Zero();
     Matrix gradient = Matrix::Zero();
-    double energy = 0.0;  ///< (T5)
+    Matrix positions = Matrix::Zero();  ///< (S3n)'s sum (normalised only)
+    double energy = 0.0;                ///< (T5)
     void add(const Terms& o) {
       acceleration += o.acceleration;
       gradient += o.gradient;
+      positions += o.positions;
       energy += o.energy;
     }
   };
+  static constexpr double min_determinant = 0.1;  ///< (S3n): below it the (S3) sum is kept
+  bool normalised_ = false;
   std::vector<double> a_, b_, inv_h_;
   std::vector<Tensor> weighted_, R_;
   std::vector<char> tense_;

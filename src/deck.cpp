@@ -555,6 +555,7 @@ void bind_numerics(const Entry& e, Deck& d) {
   e.assign("smoothing_length_rule", d.smoothing_length_rule);
   e.assign("max_smoothing_length_factor", d.max_smoothing_length_factor);
   e.assign("density", d.density);
+  e.assign("velocity_gradient", d.velocity_gradient);
   e.assign("kernel_symmetrisation", d.kernel_symmetrisation);
   e.assign("target_neighbours", d.target_neighbours);
   e.assign("background_pressure", d.pressure_terms.background_pressure);

@@ -152,11 +152,12 @@ struct Deck {
   physics::GradHParameters gradh;  ///< [gradh]
   std::string kernel;
   std::string smoothing_length_rule;
-  double max_smoothing_length_factor{};  ///< "density" rule: h_i <= factor h_i(0) (0: no limit)
-  std::string density;                   ///< "continuity" (eq. 3) or "summation" (physics/density.hpp)
-  std::string kernel_symmetrisation;     ///< "mean_h" or "mean_kernel"
-  double target_neighbours{};            ///< Steinmetz–Müller N_s (0: from the initial state)
-  std::string formulation;               ///< pressure terms: "paper", "volume" or "interface" (physics/pair_terms.hpp)
+  double max_smoothing_length_factor{};   ///< "density" rule: h_i <= factor h_i(0) (0: no limit)
+  std::string density;                    ///< "continuity" (eq. 3) or "summation" (physics/density.hpp)
+  std::string velocity_gradient = "sph";  ///< the strength pass's L: "sph" (S3) or "normalised" (S3n)
+  std::string kernel_symmetrisation;      ///< "mean_h" or "mean_kernel"
+  double target_neighbours{};             ///< Steinmetz–Müller N_s (0: from the initial state)
+  std::string formulation;                ///< pressure terms: "paper", "volume" or "interface" (physics/pair_terms.hpp)
   double courant{};
   double end_time{};
   long max_steps{};

@@ -90,6 +90,9 @@ std::vector<KeySpec> declare_keys() {
           .doc("h_i grows at most to this factor times its initial value (0: no limit); bounds the "
                "neighbour-list cutoff 2 h_max"),
       choice("numerics", "density", density_modes()).doc("how rho is found (physics/density.hpp)"),
+      choice("numerics", "velocity_gradient", velocity_gradients())
+          .doc("the velocity gradient of a material with strength (physics/strength_rates.hpp): the SPH sum, "
+               "or normalised to be exact for a linear field (free surfaces)"),
       choice("numerics", "kernel_symmetrisation", symmetrisations())
           .derived("mean_kernel with smoothing_length_rule = steinmetz_muller, else mean_h",
                    [](const Entry& e, const Deck&) -> Derived {

@@ -13,6 +13,7 @@
 #include "physics/smoothing_length.hpp"
 #include "physics/spall.hpp"
 #include "physics/strength.hpp"
+#include "physics/strength_rates.hpp"
 #include "src/setup.hpp"
 
 namespace sph::driver {
@@ -121,6 +122,11 @@ const ChoiceFamily& strength_models() {
   return f;
 }
 
+const ChoiceFamily& velocity_gradients() {
+  static const ChoiceFamily f{"numerics.velocity_gradient", choices_of<physics::VelocityGradients>()};
+  return f;
+}
+
 const ChoiceFamily& damage_models() {
   static const ChoiceFamily f{"material.damage", choices_of<physics::DamageModels>()};
   return f;
@@ -146,6 +152,7 @@ const std::vector<const ChoiceFamily*>& families() {
                                                     &spall_models(),
                                                     &strength_models(),
                                                     &damage_models(),
+                                                    &velocity_gradients(),
                                                     &artificial_stress_forms()};
   return all;
 }

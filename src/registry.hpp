@@ -57,6 +57,7 @@ const ChoiceFamily& perturbations();
 const ChoiceFamily& spall_models();
 const ChoiceFamily& strength_models();
 const ChoiceFamily& damage_models();
+const ChoiceFamily& velocity_gradients();
 const ChoiceFamily& artificial_stress_forms();
 
 /// Every family, in the order `sph keys` lists them.

@@ -18,6 +18,7 @@
 #include "output/pvd_series.hpp"
 #include "output/summary_json.hpp"
 #include "output/vtu_writer.hpp"
+#include "physics/strength_rates.hpp"
 #include "src/checkpoints.hpp"
 #include "src/interrupt.hpp"
 #include "src/output_schedule.hpp"
@@ -121,6 +122,7 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
   fixed_ = physics::fixed_particles(p_);
   rates_ = physics::make_rate_evaluator<Dim>({deck.kernel, deck.formulation, deck.kernel_symmetrisation});
   rates_->set_standard_continuity(settings_.density == physics::DensityMode::standard_continuity);
+  rates_->set_normalised_velocity_gradient(deck.velocity_gradient == physics::NormalisedVelocityGradient::choice.name);
   support_ = rates_->support();
   if (settings_.scheme == physics::Scheme::gradh) {
     gradh_ = physics::make_gradh<Dim>(deck.kernel, deck.gradh);

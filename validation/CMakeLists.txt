@@ -103,6 +103,7 @@ add_subdirectory(cases/rings)
 add_subdirectory(cases/sedov3d)
 add_subdirectory(cases/sod3d)
 add_subdirectory(cases/taylor)
+add_subdirectory(cases/tube)
 
 # Opt-in validation reports (not part of ctest): cmake --build build --target validation
 # (one case: --target validation_<name>)

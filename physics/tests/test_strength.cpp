@@ -347,19 +347,34 @@ TEST_CASE("principal axes of a stress and the tensile artificial stress on known
   CHECK(physics::tensile_artificial_stress(sigma1, 1.0, eps)(0, 0) == Approx(-0.15));
 }
 
-TEST_CASE("strength sums: a uniform velocity gradient on a lattice gives Hooke's rate inside", "[strength]") {
-  // v = A x on a square lattice (spacing 1, h = 1.2): the SPH gradient (S3) of a
-  // linear field is exact up to the lattice's kernel-normalisation error.
-  physics::Particles<2> p;
-  p.strength = true;
-  const int side = 20;
+namespace {
+
+Eigen::Matrix2d test_velocity_gradient() {
   Eigen::Matrix2d A;
   A << 0.01, 0.03, -0.01, -0.02;
+  return A;
+}
+
+/// A side x side square lattice (spacing 1, h = 1.2, unit mass and density) moving with v = A x.
+physics::Particles<2> linear_field_lattice(int side, const Eigen::Matrix2d& A) {
+  physics::Particles<2> p;
+  p.strength = true;
   for (int i = 0; i < side; ++i)
     for (int j = 0; j < side; ++j) {
       const Eigen::Vector2d x(i, j);
       p.push_back(x, A * x, 1.0, 0.0, 1.2, 1.0, 0);
     }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("strength sums: a uniform velocity gradient on a lattice gives Hooke's rate inside", "[strength]") {
+  // v = A x on a square lattice (spacing 1, h = 1.2): the SPH gradient (S3) of a
+  // linear field is exact up to the lattice's kernel-normalisation error.
+  const int side = 20;
+  const Eigen::Matrix2d A = test_velocity_gradient();
+  physics::Particles<2> p = linear_field_lattice(side, A);
   const auto pairs = neighbour::brute_force_pairs<2>(p.x[0].data(), p.size(), 2.4);
   const double G = 1.0;
   std::vector<double> modulus(p.size(), G), rate(p.size());
@@ -371,6 +386,54 @@ TEST_CASE("strength sums: a uniform velocity gradient on a lattice gives Hooke's
   CHECK(p.dS_dt[centre](0, 0) == Approx(2.0 * G * (eps(0, 0) - third)).epsilon(0.01));
   CHECK(p.dS_dt[centre](1, 1) == Approx(2.0 * G * (eps(1, 1) - third)).epsilon(0.01));
   CHECK(p.dS_dt[centre](0, 1) == Approx(2.0 * G * eps(0, 1)).epsilon(0.01));
+}
+
+TEST_CASE("normalised velocity gradient (S3n): exact for a linear field up to the free surface; energy still exact",
+          "[strength]") {
+  // The lattice of the test above, to its edges and corners, where (S3)'s sum is truncated.
+  const Eigen::Matrix2d A = test_velocity_gradient();
+  physics::Particles<2> p = linear_field_lattice(12, A);
+  const auto pairs = neighbour::brute_force_pairs<2>(p.x[0].data(), p.size(), 2.4);
+  std::vector<double> modulus(p.size(), 1.0), rate(p.size());
+  const Eigen::Matrix2d eps = 0.5 * (A + A.transpose());
+  const double third = eps.trace() / 3.0;
+  auto worst_error = [&](bool normalised) {
+    physics::StrengthRates<2, physics::CubicSpline<2>, physics::VolumeForm, physics::MeanSmoothingLength> rates;
+    rates.set_normalised_gradient(normalised);
+    rates.compute(p, pairs, modulus, rate);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)  // G = 1, S = 0: dS/dt = 2 eps'
+      worst = std::max({worst, std::abs(p.dS_dt[i](0, 0) - 2.0 * (eps(0, 0) - third)),
+                        std::abs(p.dS_dt[i](1, 1) - 2.0 * (eps(1, 1) - third)),
+                        std::abs(p.dS_dt[i](0, 1) - 2.0 * eps(0, 1))});
+    return worst / (2.0 * A.norm());
+  };
+  CHECK(worst_error(true) < 1e-12);
+  CHECK(worst_error(false) > 0.1);  // the corner's truncated sum
+  // On a disordered cloud with stress: the work keeps (S3)'s L, so energy and momentum stay exact.
+  physics::Particles<2> q = stressed_cloud<2>(11, 150);
+  const double h_max = *std::max_element(q.h.begin(), q.h.end());
+  const auto cloud_pairs = neighbour::brute_force_pairs<2>(q.x[0].data(), q.size(), 2.0 * h_max);
+  std::vector<double> G(q.size(), 3.0), r(q.size());
+  physics::StrengthRates<2, physics::CubicSpline<2>, physics::PaperForm, physics::MeanSmoothingLength> rates;
+  rates.set_normalised_gradient(true);
+  physics::Particles<2> plain = q;
+  rates.compute(q, cloud_pairs, G, r);
+  physics::StrengthRates<2, physics::CubicSpline<2>, physics::PaperForm, physics::MeanSmoothingLength> sph;
+  sph.compute(plain, cloud_pairs, G, r);
+  Eigen::Vector2d momentum = Eigen::Vector2d::Zero();
+  double energy = 0.0, energy_scale = 0.0, change = 0.0, momentum_scale = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    momentum += q.m[i] * q.dv_dt[i];
+    momentum_scale += q.m[i] * q.dv_dt[i].norm();
+    energy += q.m[i] * (q.v[i].dot(q.dv_dt[i]) + q.de_dt[i]);
+    energy_scale += q.m[i] * (std::abs(q.v[i].dot(q.dv_dt[i])) + std::abs(q.de_dt[i]));
+    CHECK(q.de_dt[i] == plain.de_dt[i]);  // the same work, bitwise
+    for (int c = 0; c < 3; ++c) change = std::max(change, std::abs(q.dS_dt[i].c[c] - plain.dS_dt[i].c[c]));
+  }
+  CHECK(std::abs(energy) < 1e-13 * energy_scale);
+  CHECK(momentum.norm() < 1e-13 * momentum_scale);
+  CHECK(change > 1e-3);  // the normalisation acts on the cloud's stress rate
 }
 
 TEST_CASE("images carry the deviatoric stress mirrored: a symmetry plane and a wall", "[strength][boundaries]") {
