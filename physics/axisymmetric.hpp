@@ -29,6 +29,40 @@
 //        <r>_i = h_i f(r_i/h_i) = the kernel average of |r'| about x_i (A8)
 //   (A8) f(zeta) = zeta + 2 int_zeta^S (u - zeta) K(u) du,  K(u) = int W(sqrt(u^2 + t^2), 1) dt
 //        (K the kernel projected on r; f = zeta for zeta >= S, the support)
+// Material strength (physics/strength.hpp, the pass physics/strength_rates.hpp).
+// The total stress sigma = -P I + S with S_thetatheta = -(S_rr + S_zz) (S
+// traceless, the table holding (rr, rz, zz)). The cylindrical momentum equation
+//   rho dv_r/dt = d sigma_rr/dr + d sigma_rz/dz + (sigma_rr - sigma_thetatheta)/r
+//   rho dv_z/dt = d sigma_rz/dr + d sigma_zz/dz + sigma_rz/r
+// is the planar divergence of sigma~ = 2 pi r sigma over eta = 2 pi r rho,
+// (1/eta) div~(2 pi r sigma) = (1/rho)(div sigma + sigma_r./r), less the hoop
+// stress sigma_thetatheta/(rho r) in r (whose pressure part is (A4)). So the
+// strength pass runs on the planar state beside (A2), with S~ = 2 pi R S
+// (the R_i of (A1)), and adds:
+//   (A9)  dv_r,i/dt -= g_i S_thetatheta,i / (rho_i R_i)    (hoop deviatoric stress)
+//   (A10) eps_thetatheta,i = g_i v_r,i / R_i                 (hoop strain rate)
+//   (A11) (S2) with the out-of-plane rate (A10): eps' = eps - tr/3 I, tr = eps_rr + eps_zz
+//         + eps_thetatheta; dS_thetatheta/dt = 2G (eps_thetatheta - tr/3) by tracelessness
+//   (A12) de_i/dt += S_i:eps_i / rho_i, the sum including S_thetatheta eps_thetatheta
+// (S3)'s velocity gradient is the planar sum in eta (m_j/eta_j the half-plane
+// area), in the (r, z) plane, without a theta part (no swirl: Omega has none).
+// (A9) and (A10) carry the g_i of (A3a), as (A4)-(A6) do, so the hoop work of
+// (A9), m v_r (A9), is exactly -m times the S_thetatheta eps_thetatheta part of
+// (A12): total energy stays conserved to round-off; and a uniform S with
+// S_rr = S_thetatheta, S_rz = 0 exerts no radial force (sigma_rr = sigma_thetatheta:
+// the pair sum's g_i S_rr/(rho R) is cancelled by (A9)), as a uniform P does.
+// The continuum equations are those of Wilkins' HEMP in cylindrical
+// coordinates (1964, "Calculation of elastic-plastic flow", Methods in
+// Computational Physics 3, 211: the hoop stress in (sigma_rr - sigma_thetatheta)/r,
+// the hoop strain rate v_r/r); for cylindrical SPH with strength see Petschek &
+// Libersky (1993, "Cylindrical smoothed particle hydrodynamics", JCP 109, 76).
+// Neither paper was at hand: the terms above are derived here, not checked
+// against theirs; the g_i factors are ours (see the axis below). The tensor artificial
+// stress (T1)-(T5) has no RZ form here (the deck refuses it in RZ).
+// The order of a cycle (src/simulation.cpp): to_planar (A1), the pair rates
+// (A2), axis_factor (A3) on the planar state, the strength pass (S3)-(S5) with
+// (A9)-(A12), the body force and the h rule, finish_rates (A4)-(A6).
+//
 // The h rules see (eta, d eta/dt): h follows the area per particle, m/eta, of the
 // half-plane (Dim = 2), which is what the particle spacing in (r, z) does.
 //
@@ -71,6 +105,7 @@
 #include "physics/choice.hpp"
 #include "physics/particles.hpp"
 #include "physics/rate_evaluator.hpp"
+#include "physics/strength.hpp"
 
 namespace sph::physics {
 
@@ -151,10 +186,11 @@ class Axisymmetric {
     rho_.resize(rows);
     pressure_.resize(rows);
     R_.resize(rows);
+    circumference_.resize(rows);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < rows; ++i) {
       R_[i] = summation_ ? std::max(mean_radius(p.x[i][0], p.h[i]), radius(p, i)) : radius(p, i);
-      const double circumference = two_pi * R_[i];
+      const double circumference = circumference_[i] = two_pi * R_[i];
       rho_[i] = p.rho[i];
       pressure_[i] = p.pressure[i];
       p.rho[i] *= circumference;
@@ -174,18 +210,31 @@ class Axisymmetric {
     restore_image_masses(p);
   }
 
-  /// After the planar rates (A2) on (eta, P~): the axis factor (A3), the hoop
-  /// terms (A4)-(A5), d eta/dt -> drho/dt (A6), and the physical rho, P back.
-  void finish_rates(Particles<2>& p, const neighbour::HalfPairList& pairs, RateEvaluator<2>& rates) {
+  /// The axis factor (A3)-(A3a) on the planar state (eta, after to_planar):
+  /// before the strength pass, which needs g_i for (A9)-(A10), and finish_rates.
+  void axis_factor(const Particles<2>& p, const neighbour::HalfPairList& pairs, RateEvaluator<2>& rates) {
     const std::size_t rows = p.size(), n = p.real();
     weight_.resize(rows);
+    g_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t j = 0; j < rows; ++j) weight_[j] = p.m[j] / p.rho[j] * R_[j];  // (m_j/eta_j) R_j
     rates.kernel_gradient_sum(p, pairs, weight_, slope_);                           // (A3)
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) g_[i] = std::clamp(slope_[i][0], 0.0, 1.0);  // (A3a)
+  }
+
+  /// What the strength pass needs for (A9)-(A12): 2 pi R_k of the last to_planar
+  /// and g_i of the last axis_factor.
+  HoopStrength hoop_strength() const { return {&circumference_, &g_}; }
+
+  /// After the planar rates (A2) on (eta, P~) and axis_factor (A3): the hoop
+  /// terms (A4)-(A5), d eta/dt -> drho/dt (A6), and the physical rho, P back.
+  void finish_rates(Particles<2>& p) {
+    const std::size_t n = p.real();
     restore(p);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const double r = R_[i], g = std::clamp(slope_[i][0], 0.0, 1.0), v_r = p.v[i][0];  // (A3a)
+      const double r = R_[i], g = g_[i], v_r = p.v[i][0];
       const double hoop = g * p.pressure[i] / (p.rho[i] * r);
       p.dv_dt[i][0] += hoop;                                                // (A4)
       p.de_dt[i] -= hoop * v_r;                                             // (A5)
@@ -205,7 +254,7 @@ class Axisymmetric {
     for (std::size_t i = 0; i < n; ++i) p.rho[i] /= two_pi * std::max(mean_radius(p.x[i][0], p.h[i]), radius(p, i));
   }
 
-  /// The axis factor g_i of the last finish_rates (A3), for tests and output.
+  /// The axis factor g_i of the last axis_factor (A3), unclamped, for tests and output.
   const std::vector<Vec>& slope() const { return slope_; }
 
  private:
@@ -228,8 +277,10 @@ class Axisymmetric {
   static constexpr int table_points = 1024;
   bool summation_;
   double support_;
-  std::vector<double> mean_radius_;  ///< (A8) at zeta = k S / table_points
-  std::vector<double> R_;            ///< R_i of (A1)-(A6), every row, from the last to_planar
+  std::vector<double> mean_radius_;    ///< (A8) at zeta = k S / table_points
+  std::vector<double> R_;              ///< R_i of (A1)-(A6), every row, from the last to_planar
+  std::vector<double> circumference_;  ///< 2 pi R_i of (A1), every row
+  std::vector<double> g_;              ///< g_i of (A3a), the real rows
   std::vector<double> rho_, pressure_, weight_, image_mass_;
   std::vector<Vec> slope_;
 };

@@ -19,6 +19,7 @@
 #include "physics/artificial_stress.hpp"
 #include "physics/choice.hpp"
 #include "physics/particles.hpp"
+#include "physics/strength.hpp"
 #include "physics/viscosity.hpp"
 
 namespace sph::physics {
@@ -41,10 +42,11 @@ class RateEvaluator {
   /// sets p.dS_dt and strain_rate; shear_modulus per real particle
   /// (physics/strength_rates.hpp). std::invalid_argument for a pressure form
   /// without a pair stress (the deck refuses it). The tensor artificial
-  /// stress of `terms` (T1)-(T5) is summed here too.
+  /// stress of `terms` (T1)-(T5) is summed here too; `hoop` active in RZ (the
+  /// scaled S~ and (A9)-(A12) of physics/axisymmetric.hpp, on its planar state).
   virtual void strength_rates(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                               const std::vector<double>& shear_modulus, std::vector<double>& strain_rate,
-                              const PressureTerms& terms) = 0;
+                              const PressureTerms& terms, const HoopStrength& hoop) = 0;
   /// The kernel W(r, h) itself (physics/kernel.hpp), for set-up tables, not pair loops.
   virtual double kernel_value(double r, double h) const = 0;
   /// The kernel's support in units of h (W = 0 for r >= support h).

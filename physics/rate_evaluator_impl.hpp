@@ -34,8 +34,8 @@ class Rates final : public RateEvaluator<Dim> {
     gradient_.compute(p, pairs, weight, out);
   }
   void strength_rates(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const std::vector<double>& shear_modulus,
-                      std::vector<double>& strain_rate, const PressureTerms& terms) override {
-    strength_.compute(p, pairs, shear_modulus, strain_rate, terms);
+                      std::vector<double>& strain_rate, const PressureTerms& terms, const HoopStrength& hoop) override {
+    strength_.compute(p, pairs, shear_modulus, strain_rate, terms, hoop);
   }
   double kernel_value(double r, double h) const override { return Kernel::W(r, h); }
   double support() const override { return Kernel::support; }

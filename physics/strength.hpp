@@ -31,8 +31,10 @@
 // out-of-plane part, and S stays traceless: the out-of-plane diagonal is
 // -tr(S)/(3 - Dim) each (S_zz = -(S_xx + S_yy) in 2D; S_yy = S_zz = -S_xx/2 in
 // 1D), carried exactly by the in-plane components. The contractions below
-// (S:S, eps':eps') include it. Axisymmetric RZ has a hoop strain rate and is
-// not handled here (the deck refuses strength there).
+// (S:S, eps':eps') include it. Axisymmetric RZ: the out-of-plane axis is the
+// hoop direction theta, S_thetatheta = -(S_rr + S_zz) the same way, and its
+// strain rate eps_thetatheta = g v_r / r is not 0: deviatoric_rate takes it
+// (S2a)-(S2b); physics/axisymmetric.hpp (A9)-(A12).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -139,24 +141,42 @@ struct DeviatoricRate {
   double equivalent_strain_rate;  ///< sqrt(2/3 eps':eps') [1/s], the rate of (S7)
 };
 
+/// eps_out: the out-of-plane strain rate, 0 in plane strain (Dim = 2) and
+/// uniaxial strain (Dim = 1); in RZ the hoop rate eps_thetatheta of (A10)
+/// (physics/axisymmetric.hpp). Dim = 2 only: in 1D both out-of-plane rates are 0.
+///   (S2a) eps'_ab = eps_ab - tr/3 delta_ab, tr = eps_aa + eps_out; the out-of-plane
+///         dS_out/dt = 2G (eps_out - tr/3) is carried by tracelessness (Omega has no
+///         out-of-plane part, and tr(Omega S - S Omega) = 0)
+///   (S2b) S:eps and eps':eps' include S_out eps_out and (eps_out - tr/3)^2
 template <int Dim>
-DeviatoricRate<Dim> deviatoric_rate(const Eigen::Matrix<double, Dim, Dim>& L, const SymTensor<Dim>& S, double G) {
+DeviatoricRate<Dim> deviatoric_rate(const Eigen::Matrix<double, Dim, Dim>& L, const SymTensor<Dim>& S, double G,
+                                    double eps_out = 0.0) {
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
   const Matrix eps = 0.5 * (L + L.transpose()), Omega = 0.5 * (L - L.transpose());
-  const double third_trace = eps.trace() / 3.0;  // out-of-plane strain rates are 0
+  const double third_trace = (eps.trace() + eps_out) / 3.0;  // (S2a)
   const Matrix s = S.matrix(), jaumann = Omega * s - s * Omega;
   DeviatoricRate<Dim> out;
-  double eps_dev2 = (3 - Dim) * third_trace * third_trace;  // the out-of-plane eps'_zz = -tr/3 (and eps'_yy in 1D)
+  // The out-of-plane eps': eps_out - tr/3 (2D), -tr/3 twice (1D, eps_out = 0).
+  const double out_dev = eps_out - third_trace;
+  double eps_dev2 = (3 - Dim) * out_dev * out_dev;  // (S2b)
   for (int a = 0; a < Dim; ++a)
     for (int b = a; b < Dim; ++b) {
       const double eps_dev = eps(a, b) - (a == b ? third_trace : 0.0);
       out.dS_dt(a, b) = 2.0 * G * eps_dev + jaumann(a, b);  // (S2)
       eps_dev2 += (a == b ? 1.0 : 2.0) * eps_dev * eps_dev;
     }
-  out.work = (s.array() * eps.array()).sum();  // S:eps, the out-of-plane eps being 0
+  // S:eps (S2b); S_out = -tr(S) in 2D, the out-of-plane rates 0 in 1D.
+  out.work = (s.array() * eps.array()).sum() + (Dim == 2 ? -s.trace() * eps_out : 0.0);
   out.equivalent_strain_rate = std::sqrt(2.0 / 3.0 * eps_dev2);
   return out;
 }
+
+/// The RZ inputs of the strength pass (physics/axisymmetric.hpp): none in a planar run.
+struct HoopStrength {
+  const std::vector<double>* circumference = nullptr;  ///< 2 pi R_k of (A1), every row
+  const std::vector<double>* axis_factor = nullptr;    ///< g_i of (A3a), the real rows
+  bool active() const { return circumference != nullptr; }
+};
 
 /// (S6) on one particle: S returned to the yield surface of flow stress Y;
 /// returns sigma_eq before the return.

@@ -30,6 +30,14 @@
 // drift by the work of (T4). In Dim < 3 the principal axes are those of the
 // in-plane stress: the out-of-plane one exerts no in-plane force.
 //
+// Axisymmetric RZ (physics/axisymmetric.hpp, (A9)-(A12)): the pass runs on the
+// planar state (p.rho = eta, p.pressure = P~) with S~_k = 2 pi R_k S_k in
+// place of S_k (HoopStrength::circumference; p.S itself is not scaled), so
+// that (S3) is the velocity gradient in the (r, z) half-plane (m_j/eta_j its
+// area) and (S4) the planar divergence of sigma~; then, per particle, the hoop
+// strain rate (A10) enters (S2) and (S5), and the hoop stress term (A9) dv_r/dt.
+// The tensor artificial stress is not built for RZ (the deck refuses it).
+//
 // Summed atomic-free (physics/symmetric_pairs.hpp): bitwise the same for any
 // thread count. Scalar rows: the 8-lane rows of the pressure pass
 // (physics/pair_rows_avx512.cpp) do not cover this pass yet.
@@ -129,12 +137,18 @@ class StrengthRates {
   /// strain_rate (the equivalent strain rate of (S7)) of the real particles;
   /// shear_modulus holds G for every real particle. The pressure terms must
   /// have set the rates before (this adds to them). With the tensor
-  /// artificial stress on (terms.artificial_stress), (T1)-(T5) too.
+  /// artificial stress on (terms.artificial_stress), (T1)-(T5) too. With
+  /// `hoop` active (Dim = 2, RZ, on the planar state of Axisymmetric::to_planar),
+  /// the scaled S~ and (A9)-(A12).
   void compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const std::vector<double>& shear_modulus,
-               std::vector<double>& strain_rate, const PressureTerms& terms = PressureTerms{}) {
+               std::vector<double>& strain_rate, const PressureTerms& terms = PressureTerms{},
+               const HoopStrength& hoop = HoopStrength{}) {
     if constexpr (!StressFactors<Form>::exists) {
       throw std::invalid_argument("strength: no pair stress for this pressure form");
     } else {
+      const bool rz = hoop.active();
+      if (rz && (Dim != 2 || terms.artificial_stress.tensor_active()))
+        throw std::invalid_argument("strength in RZ: Dim = 2 and no tensor artificial stress");
       using F = StressFactors<Form>;
       const std::size_t n = p.real(), all = p.size();
       a_.resize(all);
@@ -151,8 +165,8 @@ class StrengthRates {
       for (std::size_t k = 0; k < all; ++k) {
         a_[k] = F::a(p.rho[k]);
         b_[k] = F::b(p.rho[k]);
-        inv_h_[k] = 1.0 / p.h[k];       // hoisted out of the pairs, as in the pressure pass
-        weighted_[k] = a_[k] * p.S[k];  // a_k S_k
+        inv_h_[k] = 1.0 / p.h[k];  // hoisted out of the pairs, as in the pressure pass
+        weighted_[k] = rz ? (a_[k] * (*hoop.circumference)[k]) * p.S[k] : a_[k] * p.S[k];  // a_k S_k, RZ a_k S~_k
         if (tensor) {
           Tensor sigma = p.S[k];  // (T1)
           for (int a = 0; a < Dim; ++a) sigma(a, a) -= p.pressure[k] - terms.background_pressure;
@@ -189,11 +203,25 @@ class StrengthRates {
           },
           [&](std::size_t i, const Terms& sum) {
             const Matrix L = -(a_[i] * p.rho[i]) * sum.gradient;  // (S3), c_i = a_i rho_i
-            const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L, p.S[i], shear_modulus[i]);
-            p.dv_dt[i] += sum.acceleration;                // (S4)
-            p.de_dt[i] += d.work / p.rho[i] + sum.energy;  // (S5), (T5)
-            p.dS_dt[i] = d.dS_dt;                          // (S2)
-            strain_rate[i] = d.equivalent_strain_rate;     // (S7)'s rate
+            if (!rz) {
+              const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L, p.S[i], shear_modulus[i]);
+              p.dv_dt[i] += sum.acceleration;                // (S4)
+              p.de_dt[i] += d.work / p.rho[i] + sum.energy;  // (S5), (T5)
+              p.dS_dt[i] = d.dS_dt;                          // (S2)
+              strain_rate[i] = d.equivalent_strain_rate;     // (S7)'s rate
+              return;
+            }
+            // RZ: p.rho[i] = eta_i, rho_i = eta_i / (2 pi R_i), 1/(rho_i R_i) = 2 pi / eta_i.
+            const double circumference = (*hoop.circumference)[i], g = (*hoop.axis_factor)[i];
+            const double inv_rho_R = two_pi / p.rho[i], v_r = p.v[i][0];
+            const double eps_hoop = g * v_r * (two_pi / circumference);                                 // (A10)
+            const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L, p.S[i], shear_modulus[i], eps_hoop);  // (A11)
+            const double S_hoop = -(p.S[i](0, 0) + p.S[i](Dim - 1, Dim - 1));                           // (A9)
+            p.dv_dt[i] += sum.acceleration;                     // (S4) of sigma~
+            p.dv_dt[i][0] -= g * S_hoop * inv_rho_R;            // (A9)
+            p.de_dt[i] += d.work * (circumference / p.rho[i]);  // (A12): S:eps / rho_i
+            p.dS_dt[i] = d.dS_dt;                               // (S2), (A11)
+            strain_rate[i] = d.equivalent_strain_rate;          // (S7)'s rate
           });
     }
   }
@@ -209,6 +237,7 @@ class StrengthRates {
       energy += o.energy;
     }
   };
+  static constexpr double two_pi = 6.28318530717958647692;  ///< as Axisymmetric::two_pi
   std::vector<double> a_, b_, inv_h_;
   std::vector<Tensor> weighted_, R_;
   std::vector<char> tense_;

@@ -664,12 +664,12 @@ std::vector<TableRule> declare_rules() {
          if (e.text("strength") == physics::NoStrength::choice.name || !scheme_is_gradh(d)) return std::nullopt;
          return "'" + e.text("strength") + "'";
        }},
-      {"material", nullptr, nullptr, "strength",
-       "\"none\" in case.geometry = \"axisymmetric\" (the hoop terms of the deviatoric stress are not "
-       "implemented yet; run the solid in 3D)",
+      {"artificial_stress", nullptr, nullptr, "form",
+       "not \"tensor\" with case.geometry = \"axisymmetric\" (its (T1)-(T5) have no RZ form: no hoop "
+       "component; physics/axisymmetric.hpp)",
        [axisymmetric](const Entry& e, const Deck& d) -> Got {
-         if (e.text("strength") == physics::NoStrength::choice.name || !axisymmetric(d)) return std::nullopt;
-         return "'" + e.text("strength") + "'";
+         if (!axisymmetric(d) || e.text("form") != physics::TensorArtificialStress::choice.name) return std::nullopt;
+         return std::string("\"tensor\"");
        }},
       {"boundary", "type", "wall", "normal", "a non-zero vector", non_zero("normal")},
       {"boundary", "type", "symmetry", "normal", "a non-zero vector", non_zero("normal")},

@@ -274,14 +274,20 @@ void Simulation<Dim>::evaluate() {
   if constexpr (Dim == 2)
     if (axisymmetric_) axisymmetric_->to_planar(p_, boundaries_.image_set());  // (A1): the planar rates below are (A2)
   rates_->pair_rates(p_, neighbours_.pairs(), settings_.viscosity, settings_.pressure_terms);
-  if (p_.strength)  // (S2)-(S5)
+  physics::HoopStrength hoop;  // planar: none
+  if constexpr (Dim == 2)
+    if (axisymmetric_) {
+      axisymmetric_->axis_factor(p_, neighbours_.pairs(), *rates_);  // (A3) on the planar state
+      hoop = axisymmetric_->hoop_strength();
+    }
+  if (p_.strength)  // (S2)-(S5), in RZ with (A9)-(A12)
     rates_->strength_rates(p_, neighbours_.pairs(), *strength_fields_.shear_modulus, *strength_fields_.strain_rate,
-                           settings_.pressure_terms);
+                           settings_.pressure_terms, hoop);
   boundaries_.add_body_force(p_);
   if (fixed_) physics::hold_fixed(p_, *fixed_);
   std::visit([&](const auto& rule) { rule.rates(p_); }, smoothing_rule_);
   if constexpr (Dim == 2)
-    if (axisymmetric_) axisymmetric_->finish_rates(p_, neighbours_.pairs(), *rates_);  // (A3)-(A6)
+    if (axisymmetric_) axisymmetric_->finish_rates(p_);  // (A4)-(A6)
   const double t3 = omp_get_wtime();
   shares_.integrate += t1 - t0;
   shares_.neighbour += t2 - t1;

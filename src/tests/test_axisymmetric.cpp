@@ -7,8 +7,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "physics/axisymmetric.hpp"
 #include "src/deck.hpp"
@@ -298,4 +301,185 @@ TEST_CASE("decks an RZ run cannot mean are refused, naming the key", "[axisymmet
           "boundary.2.point");
   refused("negative_r", with("lower = [0.0, 0.0]", "lower = [-0.1, 0.0]"), "r > 0");
   refused("three_d", with("dimension = 2", "dimension = 3"), "case.geometry");
+  refused("tensor_stress",
+          with("eos = \"ideal_gas\"\n",
+               "eos = \"ideal_gas\"\nstrength = \"von_mises\"\nshear_modulus = 10.0\n"
+               "yield_stress = 1.0\n") +
+              "[artificial_stress]\nform = \"tensor\"\nepsilon = 0.3\n",
+          "artificial_stress.form");
+}
+
+// Material strength in RZ, (A9)-(A12) of physics/axisymmetric.hpp.
+namespace {
+
+// The gas of cylinder() with strength: G = 10 Pa, a yield stress that never
+// returns S (1e6 Pa against the |S| ~ 1 Pa set below).
+std::string solid(const std::string& text) {
+  std::string s = text;
+  const std::string eos = "eos = \"ideal_gas\"\n";
+  s.replace(s.find(eos), eos.size(), eos + "strength = \"von_mises\"\nshear_modulus = 10.0\nyield_stress = 1e6\n");
+  return s;
+}
+// cylinder() without its wall at r = 0.8: free surfaces there. The wall's
+// images are not a symmetry of the rings (an image ring at 1.6 - r has another
+// radius), so energy is exchanged with them; the axis mirror and the periodic
+// images are exact copies, and a free surface exchanges nothing.
+std::string free_solid() {
+  std::string s = solid(cylinder("[0.0, 0.0]"));
+  const std::string wall = "[[boundary]]\ntype = \"wall\"\npoint = [0.8, 0.0]\nnormal = [-1.0, 0.0]\n";
+  s.replace(s.find(wall), wall.size(), "");
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("RZ strength conserves energy to round-off: the hoop work of (A9) is (A12)'s hoop term",
+          "[axisymmetric][strength]") {
+  driver::with_simulation<2>(deck_of("strength_energy", free_solid()), [](auto& sim) {
+    auto& p = sim.particles();
+    REQUIRE(p.strength);
+    std::mt19937 random(18);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<physics::SymTensor<2>> S(p.real());
+    for (std::size_t i = 0; i < p.real(); ++i) {
+      p.v[i] = {u(random), u(random)};
+      S[i](0, 0) = u(random), S[i](0, 1) = u(random), S[i](1, 1) = u(random);
+    }
+    // The strength terms alone: the rates with S less those with S = 0 (the
+    // same state otherwise, so the pressure and viscosity terms cancel bitwise).
+    for (std::size_t i = 0; i < p.real(); ++i) p.S[i] = physics::SymTensor<2>::Zero();
+    sim.evaluate();
+    const std::vector<physics::Particles<2>::Vec> dv0(p.dv_dt.begin(), p.dv_dt.begin() + p.real());
+    const std::vector<double> de0(p.de_dt.begin(), p.de_dt.begin() + p.real());
+    for (std::size_t i = 0; i < p.real(); ++i) p.S[i] = S[i];
+    sim.evaluate();
+    double power = 0.0, scale = 0.0, hoop_power = 0.0, axial = 0.0, axial_scale = 0.0;
+    for (std::size_t i = 0; i < p.real(); ++i) {
+      const auto dv = p.dv_dt[i] - dv0[i];
+      const double de = p.de_dt[i] - de0[i];
+      REQUIRE(p.S[i] == S[i]);  // never returned to the yield surface
+      power += p.m[i] * (p.v[i].dot(dv) + de);
+      scale += p.m[i] * (std::abs(p.v[i].dot(dv)) + std::abs(de));
+      axial += p.m[i] * dv[1];
+      axial_scale += p.m[i] * std::abs(dv[1]);
+      // the size of the hoop stress's own work, |g S_thetatheta v_r / (rho r)| per unit mass (A9)
+      const double g = std::clamp(sim.axisymmetric()->slope()[i][0], 0.0, 1.0);
+      hoop_power += p.m[i] * std::abs(g * (S[i](0, 0) + S[i](1, 1)) * p.v[i][0] / (p.rho[i] * p.x[i][0]));
+    }
+    INFO("strength power " << power << ", scale " << scale << ", hoop work " << hoop_power);
+    CHECK(hoop_power > 0.05 * scale);        // the hoop terms are not negligible here ...
+    CHECK(std::abs(power) < 1e-13 * scale);  // ... and the total is round-off
+    CHECK(std::abs(axial) < 1e-13 * axial_scale);
+    return 0;
+  });
+}
+
+TEST_CASE(
+    "RZ strength: a uniform S with S_rr = S_thetatheta exerts no force; with S_rr != S_thetatheta "
+    "(sigma_rr - sigma_thetatheta)/(rho r) g",
+    "[axisymmetric][strength]") {
+  driver::with_simulation<2>(deck_of("strength_uniform", solid(cylinder("[0.0, 0.0]"))), [](auto& sim) {
+    auto& p = sim.particles();
+    const auto set = [&](double S_rr, double S_zz) {
+      for (std::size_t i = 0; i < p.real(); ++i) {
+        p.S[i] = physics::SymTensor<2>::Zero();
+        p.S[i](0, 0) = S_rr, p.S[i](1, 1) = S_zz;
+      }
+      sim.evaluate();
+    };
+    // S_thetatheta = -(S_rr + S_zz) = S_rr: sigma_rr = sigma_thetatheta, with P = 1
+    set(1.0, -2.0);
+    double a_max = 0.0;
+    for (std::size_t i = 0; i < p.real(); ++i)
+      if (p.x[i][0] < interior) a_max = std::max(a_max, p.dv_dt[i].norm());
+    CHECK(a_max < 1e-9);  // the force scale |S|/(rho h) = 10 m/s^2, as for the uniform P alone
+    // S_rr = 1, S_zz = 0, S_thetatheta = -1: dv_r/dt = g (S_rr - S_thetatheta)/(rho r) exactly on the
+    // lattice (the pair sum's g S_rr/(rho r) and (A9)'s), the g of (A3a); 2/(rho r) beyond 2h
+    set(1.0, 0.0);
+    const auto& slope = sim.axisymmetric()->slope();
+    double worst = 0.0, worst_far = 0.0, worst_z = 0.0;
+    for (std::size_t i = 0; i < p.real(); ++i) {
+      const double r = p.x[i][0];
+      if (r >= interior) continue;
+      const double g = std::clamp(slope[i][0], 0.0, 1.0), expected = 2.0 / (p.rho[i] * r);
+      worst = std::max(worst, std::abs(p.dv_dt[i][0] / (g * expected) - 1.0));
+      if (r > 2 * h) worst_far = std::max(worst_far, std::abs(p.dv_dt[i][0] / expected - 1.0));
+      worst_z = std::max(worst_z, std::abs(p.dv_dt[i][1]));
+    }
+    CHECK(worst < 1e-9);
+    CHECK(worst_far < 2e-3);  // g = 1 to the lattice's accuracy there
+    CHECK(worst_z < 1e-9);
+    return 0;
+  });
+}
+
+TEST_CASE("RZ strength: a uniform radial expansion v_r = a r strains the hoop as the radius, eps_thetatheta = a",
+          "[axisymmetric][strength]") {
+  // eps_rr = eps_thetatheta = a, eps_zz = 0, tr = 2a: from S = 0 Hooke's dS/dt = 2G (eps - tr/3):
+  // dS_rr/dt = 2G a/3, dS_zz/dt = -4G a/3, dS_rz/dt = 0, and the equivalent rate 2a/3. Within 2h of
+  // the axis eps_thetatheta = g a (A10): dS_rr/dt = 2G (a - (1 + g) a/3), dS_zz/dt = -2G (1 + g) a/3.
+  const double a = 0.1, G = 10.0;
+  driver::with_simulation<2>(deck_of("strength_expansion", solid(cylinder("[\"0.1 * x\", \"0\"]"))), [&](auto& sim) {
+    auto& p = sim.particles();
+    const auto& slope = sim.axisymmetric()->slope();
+    const auto& rate = p.template field<double>("strain_rate");
+    double worst_far = 0.0, worst_axis = 0.0, worst_rate = 0.0;
+    std::size_t far = 0, near = 0;
+    for (std::size_t i = 0; i < p.real(); ++i) {
+      const double r = p.x[i][0];
+      if (r > interior - 2 * h) continue;  // the wall's images move the other way
+      const double g = r > 2 * h ? 1.0 : std::clamp(slope[i][0], 0.0, 1.0);
+      const double rr = 2 * G * (a - (1 + g) * a / 3), zz = -2 * G * (1 + g) * a / 3, scale = 2 * G * a;
+      const double error = std::max({std::abs(p.dS_dt[i](0, 0) - rr), std::abs(p.dS_dt[i](1, 1) - zz),
+                                     std::abs(p.dS_dt[i](0, 1))}) /
+                           scale;
+      if (r > 2 * h) {
+        worst_far = std::max(worst_far, error);
+        worst_rate = std::max(worst_rate, std::abs(rate[i] / (2 * a / 3) - 1.0));
+        ++far;
+      } else {
+        worst_axis = std::max(worst_axis, error);
+        ++near;
+      }
+    }
+    REQUIRE(far > 0);
+    REQUIRE(near > 0);
+    // the kernel sum's accuracy for a linear field on the lattice, as for (A6)'s rates above
+    CHECK(worst_far < 5e-3);
+    CHECK(worst_axis < 5e-3);
+    CHECK(worst_rate < 5e-3);
+    return 0;
+  });
+}
+
+TEST_CASE("an RZ Taylor bar (reduced) runs bitwise the same on 1 and 2 threads", "[axisymmetric][strength]") {
+  const auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    const auto deck = driver::load_deck(
+        SPH_SOURCE_DIR "/cases/taylor_bar_rz.toml",
+        {"block.0.count=[8, 50]", "block.0.smoothing_length=0.6191 mm", "numerics.end_time=10 us"});
+    return driver::with_simulation<2>(deck, [](auto& sim) {
+      const auto start = physics::totals(sim.particles());
+      sim.advance_to(10e-6);
+      const auto end = physics::totals(sim.particles());
+      return std::make_pair(physics::Particles<2>(sim.particles()), end.energy() / start.energy() - 1.0);
+    });
+  };
+  const auto [one, drift_one] = run(1);
+  const auto [two, drift_two] = run(2);
+  omp_set_num_threads(2);
+  INFO("energy change " << drift_one);
+  CHECK(std::abs(drift_one) < 1e-2);
+  CHECK(drift_one == drift_two);
+  REQUIRE(one.real() == two.real());
+  bool same = true, plastic = false;
+  const auto& eps_one = const_cast<physics::Particles<2>&>(one).field<double>("plastic_strain");
+  const auto& eps_two = const_cast<physics::Particles<2>&>(two).field<double>("plastic_strain");
+  for (std::size_t i = 0; i < one.real(); ++i) {
+    same = same && one.x[i] == two.x[i] && one.v[i] == two.v[i] && one.e[i] == two.e[i] && one.rho[i] == two.rho[i] &&
+           one.S[i] == two.S[i] && eps_one[i] == eps_two[i];
+    plastic = plastic || eps_one[i] > 0.1;
+  }
+  CHECK(plastic);  // the foot has yielded: the run exercised the strength terms
+  CHECK(same);
 }

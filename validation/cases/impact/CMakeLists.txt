@@ -5,7 +5,8 @@
 # material strength (issue 18).
 sph_validation_case(NAME impact
   DECKS cu_al_impact.toml zn_rod_plate.toml zn_rod_plate_fine.toml zn_rod_plate_rz.toml zn_rod_plate_3d.toml
-        cu_al_impact_rz.toml zn_rod_plate_strength.toml zn_rod_plate_strength_3d.toml cu_al_impact_strength.toml
+        cu_al_impact_rz.toml zn_rod_plate_strength.toml zn_rod_plate_strength_3d.toml zn_rod_plate_strength_rz.toml
+        cu_al_impact_strength.toml
   SOURCES impact_case.cpp
   REPORT impact_report.cpp
   TEST test_impact.cpp
@@ -14,5 +15,5 @@ sph_validation_case(NAME impact
   RUN ${PROJECT_SOURCE_DIR}/cases/zn_rod_plate_fine.toml --out ${PROJECT_SOURCE_DIR}/reports/zn_rod_plate_fine --threads 2
   RUN ${PROJECT_SOURCE_DIR}/cases/zn_rod_plate.toml --out ${PROJECT_SOURCE_DIR}/reports/zn_rod_round --threads 2 --rz --3d
   RUN ${PROJECT_SOURCE_DIR}/cases/cu_al_impact.toml --out ${PROJECT_SOURCE_DIR}/reports/cu_al_round --threads 2 --rz
-  RUN ${PROJECT_SOURCE_DIR}/cases/zn_rod_plate_strength.toml --out ${PROJECT_SOURCE_DIR}/reports/zn_rod_strength --threads 2 --3d
+  RUN ${PROJECT_SOURCE_DIR}/cases/zn_rod_plate_strength.toml --out ${PROJECT_SOURCE_DIR}/reports/zn_rod_strength --threads 2 --rz --3d
   RUN ${PROJECT_SOURCE_DIR}/cases/cu_al_impact_strength.toml --out ${PROJECT_SOURCE_DIR}/reports/cu_al_strength --threads 2)
