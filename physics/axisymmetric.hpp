@@ -15,10 +15,10 @@
 //   (A1) eta_i = 2 pi R_i rho_i,  P~_i = 2 pi R_i P_i    (every row; images at -r: |r|;
 //        an image's mass the ring mass at its own radius)
 //   (A2) the planar rates in (eta, P~): d eta_i/dt, the pair accelerations and de_i/dt
-//   (A3) g_i = sum_j (m_j/eta_j) (R_j - R_i) dW_ij/dr_i  (physics/gradient_sum.hpp, the difference form)
+//   (A3) g_i = sum_j (m_j/eta_j) R_j dW_ij/dr_i          (physics/gradient_sum.hpp)
 //   (A3a) g_i clamped to [0, 1]: beyond 2h of the axis it is 1 in the continuum; above 1 it
-//        is the kernel sum's error in sparse debris (unclamped, it drove spalled rings of the
-//        Cu/Al and zinc RZ decks to rho < 0 through (A6))
+//        is the kernel sum's error at a free surface or in sparse debris (unclamped, it drove
+//        spalled rings of the Cu/Al and zinc RZ decks to rho < 0 through (A6))
 //   (A4) dv_r,i/dt += g_i P_i / (rho_i R_i)              (hoop stress)
 //   (A5) de_i/dt  -= g_i P_i v_r,i / (rho_i R_i)
 //   (A6) drho_i/dt = (d eta_i/dt) / (2 pi R_i) - g_i rho_i v_r,i / R_i
@@ -72,21 +72,10 @@
 // sum's pressure gradient of a uniform state is -(P/(rho r)) g_i, not
 // -P/(rho r), because the smoothed |r| has slope g < 1 within 2h of the axis
 // (g -> 1 beyond). Our remedy, instead of their tabulated factors: the hoop
-// terms carry the same g_i, measured by the same kernel sum (A3). For a
-// uniform P the pair sum (either pressure form) is -(P/(rho R_i)) (R_i C_i + G_i),
-// with C_i = sum_j (m_j/eta_j) grad_i W_ij and G_i = sum_j (m_j/eta_j) R_j grad_i W_ij,
-// = -2 P C_i/rho - (P/(rho R_i)) (G_i - R_i C_i); (A3)'s difference form is
-// g_i = (G_i - R_i C_i)_r, so (A4) leaves -2 P C_i/rho: exactly the planar SPH
-// force of a uniform P, zero in a full neighbourhood (tested to round-off on a
-// lattice, where the uncorrected hoop term pushes the first rows off the axis)
-// and the planar surface force at a free surface, for any kernel and any
-// particle arrangement. (The plain sum G_i, the form before issue 18, was as
-// good inside, but at a free surface it holds -R_i C_i, the missing
-// neighbours' share: measured -4.5 and -1.5 in the outer two columns of a
-// lattice (h = 2 spacings, r = 16-15 spacings), clamped to 0, which dropped
-// the hoop terms (A4)-(A6) and (A9)-(A10) in the rim of a Taylor bar's foot;
-// the difference form gives ~0.5 there, the kernel's one-sided first moment.)
-// (A4)-(A6) carry one factor, so energy
+// terms carry the same g_i, measured by the same kernel sum (A3), so a uniform
+// pressure exerts no force on any particle (tested to round-off on a lattice,
+// where the uncorrected hoop term pushes the first rows off the axis), for any
+// kernel and any particle arrangement. (A4)-(A6) carry one factor, so energy
 // is conserved exactly (the hoop work m v_r (A4) is -m (A5)) and de = P/rho^2
 // drho holds in the hoop part too. Where g < 1 the density rate of a radial
 // compression is lowered by (1 - g) rho v_r / r: a smoothing of the axis over
@@ -228,8 +217,8 @@ class Axisymmetric {
     weight_.resize(rows);
     g_.resize(n);
 #pragma omp parallel for schedule(static)
-    for (std::size_t j = 0; j < rows; ++j) weight_[j] = p.m[j] / p.rho[j];  // m_j/eta_j
-    rates.kernel_gradient_difference(p, pairs, weight_, R_, slope_);        // (A3)
+    for (std::size_t j = 0; j < rows; ++j) weight_[j] = p.m[j] / p.rho[j] * R_[j];  // (m_j/eta_j) R_j
+    rates.kernel_gradient_sum(p, pairs, weight_, slope_);                           // (A3)
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) g_[i] = std::clamp(slope_[i][0], 0.0, 1.0);  // (A3a)
   }

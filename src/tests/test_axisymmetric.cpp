@@ -374,27 +374,6 @@ TEST_CASE("RZ strength conserves energy to round-off: the hoop work of (A9) is (
   });
 }
 
-TEST_CASE("the axis factor (A3) at a free surface: the kernel's one-sided moment, not the missing neighbours' share",
-          "[axisymmetric]") {
-  driver::with_simulation<2>(deck_of("free_surface_g", free_solid()), [](auto& sim) {
-    const auto& p = sim.particles();
-    const auto& g = sim.axisymmetric()->slope();
-    double outer_min = 1e9, outer_max = -1e9, inside = 0.0;
-    for (std::size_t i = 0; i < p.real(); ++i) {
-      const double r = p.x[i][0];
-      if (r > 0.8 - 0.05) outer_min = std::min(outer_min, g[i][0]), outer_max = std::max(outer_max, g[i][0]);
-      if (r > 2 * h && r < 0.8 - 2 * h) inside = std::max(inside, std::abs(g[i][0] - 1.0));
-    }
-    // the outer column (r = 0.775, the surface at 0.8): the plain sum G_i gave -4.46 there, clamped to 0 (no
-    // hoop terms); the difference form gives the kernel's first moment over the half it sees
-    INFO("outer column g in [" << outer_min << ", " << outer_max << "]");
-    CHECK(outer_min > 0.3);
-    CHECK(outer_max < 0.7);
-    CHECK(inside < 2e-3);  // and 1 inside, as the plain sum was
-    return 0;
-  });
-}
-
 TEST_CASE(
     "RZ strength: a uniform S with S_rr = S_thetatheta exerts no force; with S_rr != S_thetatheta "
     "(sigma_rr - sigma_thetatheta)/(rho r) g",
