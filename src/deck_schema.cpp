@@ -665,7 +665,7 @@ std::vector<TableRule> declare_rules() {
          return "'" + e.text("strength") + "'";
        }},
       {"artificial_stress", nullptr, nullptr, "form",
-       "not \"tensor\" with case.geometry = \"axisymmetric\" (its (T1)-(T5) have no RZ form: no hoop "
+       "\"isotropic\" with case.geometry = \"axisymmetric\" (the tensor form (T1)-(T5) has no RZ form: no hoop "
        "component; physics/axisymmetric.hpp)",
        [axisymmetric](const Entry& e, const Deck& d) -> Got {
          if (!axisymmetric(d) || e.text("form") != physics::TensorArtificialStress::choice.name) return std::nullopt;
