@@ -18,7 +18,14 @@
 //   (A3) g_i = sum_j (m_j/eta_j) R_j dW_ij/dr_i          (physics/gradient_sum.hpp)
 //   (A3a) g_i clamped to [0, 1]: beyond 2h of the axis it is 1 in the continuum; above 1 it
 //        is the kernel sum's error at a free surface or in sparse debris (unclamped, it drove
-//        spalled rings of the Cu/Al and zinc RZ decks to rho < 0 through (A6))
+//        spalled rings of the Cu/Al and zinc RZ decks to rho < 0 through (A6)). At a free
+//        surface the sum holds -R_i sum_j (m_j/eta_j) dW_ij/dr_i, the missing neighbours'
+//        share: measured -4.5 and -1.5 in the outer two columns of a lattice (h = 2
+//        spacings), clamped to 0, so the hoop terms (A4)-(A6) and (A9)-(A10) vanish
+//        within ~2h of an outer free surface (the Taylor bar's foot rim spreads: RZ foot
+//        +12 %). The difference form sum_j (m_j/eta_j) (R_j - R_i) dW_ij/dr_i is the same
+//        inside and ~0.5 there (foot +3 %), but with it the hydro-only zinc RZ deck
+//        stopped at 9.9 us with rho < 0 on an axis ring: not adopted (issue 18 notes).
 //   (A4) dv_r,i/dt += g_i P_i / (rho_i R_i)              (hoop stress)
 //   (A5) de_i/dt  -= g_i P_i v_r,i / (rho_i R_i)
 //   (A6) drho_i/dt = (d eta_i/dt) / (2 pi R_i) - g_i rho_i v_r,i / R_i
