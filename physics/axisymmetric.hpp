@@ -22,10 +22,15 @@
 //        surface the sum holds -R_i sum_j (m_j/eta_j) dW_ij/dr_i, the missing neighbours'
 //        share: measured -4.5 and -1.5 in the outer two columns of a lattice (h = 2
 //        spacings), clamped to 0, so the hoop terms (A4)-(A6) and (A9)-(A10) vanish
-//        within ~2h of an outer free surface (the Taylor bar's foot rim spreads: RZ foot
-//        +12 %). The difference form sum_j (m_j/eta_j) (R_j - R_i) dW_ij/dr_i is the same
-//        inside and ~0.5 there (foot +3 %), but with it the hydro-only zinc RZ deck
-//        stopped at 9.9 us with rho < 0 on an axis ring: not adopted (issue 18 notes).
+//        within ~2h of an outer free surface (the Taylor bar's foot rim spreads as a thin
+//        lip: RZ foot +10, +12, +20 % at 15, 30, 60 rings across the radius).
+//   (A3b) [case] axis_factor_difference = true: g_i = sum_j (m_j/eta_j) (R_j - R_i) dW_ij/dr_i,
+//        zero for a constant R in any neighbourhood: the same as (A3) inside (a uniform P
+//        balances to round-off as before, tested), the kernel's one-sided first moment
+//        (~0.5) at a free surface (Taylor foot +3 %). Not the default: the validated hydro
+//        decks were measured with (A3), and the zinc RZ deck without a density floor then
+//        stopped at 9.9 us with rho < 0 in a failed axis ring (v_r ~ 0: its planar
+//        continuity, not a hoop term).
 //   (A4) dv_r,i/dt += g_i P_i / (rho_i R_i)              (hoop stress)
 //   (A5) de_i/dt  -= g_i P_i v_r,i / (rho_i R_i)
 //   (A6) drho_i/dt = (d eta_i/dt) / (2 pi R_i) - g_i rho_i v_r,i / R_i
@@ -138,7 +143,9 @@ class Axisymmetric {
   /// The table of (A8) for the kernel of `rates`.
   /// The table of (A8) for the kernel of `rates`; `summation`: rho comes from (A7), and R_i
   /// of (A1)-(A6) is <r>_i instead of r_i.
-  Axisymmetric(const RateEvaluator<2>& rates, bool summation) : summation_(summation), support_(rates.support()) {
+  /// `difference`: (A3) in the difference form (A3b) instead of the plain sum.
+  Axisymmetric(const RateEvaluator<2>& rates, bool summation, bool difference = false)
+      : summation_(summation), difference_(difference), support_(rates.support()) {
     // K(u) on a fine grid (Simpson in t), then f by the trapezoid rule in u; f is smooth
     // (the kernel is C2), so linear interpolation of the table is good to ~1e-6.
     const int nu = 4000, nt = 400;
@@ -223,9 +230,15 @@ class Axisymmetric {
     const std::size_t rows = p.size(), n = p.real();
     weight_.resize(rows);
     g_.resize(n);
+    if (difference_) {
 #pragma omp parallel for schedule(static)
-    for (std::size_t j = 0; j < rows; ++j) weight_[j] = p.m[j] / p.rho[j] * R_[j];  // (m_j/eta_j) R_j
-    rates.kernel_gradient_sum(p, pairs, weight_, slope_);                           // (A3)
+      for (std::size_t j = 0; j < rows; ++j) weight_[j] = p.m[j] / p.rho[j];  // m_j/eta_j
+      rates.kernel_gradient_difference(p, pairs, weight_, R_, slope_);        // (A3b)
+    } else {
+#pragma omp parallel for schedule(static)
+      for (std::size_t j = 0; j < rows; ++j) weight_[j] = p.m[j] / p.rho[j] * R_[j];  // (m_j/eta_j) R_j
+      rates.kernel_gradient_sum(p, pairs, weight_, slope_);                           // (A3)
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) g_[i] = std::clamp(slope_[i][0], 0.0, 1.0);  // (A3a)
   }
@@ -282,7 +295,7 @@ class Axisymmetric {
   }
 
   static constexpr int table_points = 1024;
-  bool summation_;
+  bool summation_, difference_;
   double support_;
   std::vector<double> mean_radius_;    ///< (A8) at zeta = k S / table_points
   std::vector<double> R_;              ///< R_i of (A1)-(A6), every row, from the last to_planar

@@ -5,7 +5,12 @@
 // the pair rates (physics/equations.hpp) use. With w_j = V_j f_j it is the
 // SPH estimate of grad <f> (the kernel-smoothed f) at x_i; the axisymmetric
 // mode (physics/axisymmetric.hpp, (A3)) takes w_j = V_j |r_j| to find the
-// factor that makes its hoop terms match its pressure sums.
+// factor that makes its hoop terms match its pressure sums, in the difference
+// form
+//   D_i = sum_j w_j (f_j - f_i) grad_i W_ij
+// (zero for a constant f whatever the neighbourhood: a free surface's missing
+// neighbours do not enter, as in the SPH gradient of Monaghan 1992, ARAA 30,
+// 543, eq. 2.9's (A_j - A_i) form).
 // Summed atomic-free (physics/symmetric_pairs.hpp), so bitwise independent
 // of the thread count; grad_j W_ij = -grad_i W_ij gives j's term of a pair.
 #include <cstddef>
@@ -38,6 +43,27 @@ class KernelGradientSum {
           const Vec grad_W = grad * x_ij;  // grad_i W_ij
           on_i.g += weight[j] * grad_W;
           on_j.g -= weight[i] * grad_W;
+        },
+        [&](std::size_t j, const Terms& sum) { out[j] = sum.g; });
+  }
+
+  /// out[i] = sum_j weight[j] (field[j] - field[i]) grad_i W_ij for the real
+  /// particles; `weight` and `field` have a value for every row.
+  void compute_difference(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
+                          const std::vector<double>& weight, const std::vector<double>& field, std::vector<Vec>& out) {
+    const std::size_t n = p.real();
+    out.resize(n);
+    accumulate_symmetric(
+        pairs, n, p.size(), own_, slots_, [](std::size_t, Terms&) {},
+        [&](std::size_t i, std::size_t j, Terms& on_i, Terms& on_j) {
+          const Vec x_ij = p.x[i] - p.x[j];
+          const double r = x_ij.norm();
+          const double grad = Symmetrisation::template grad_factor<Kernel>(r, p.h[i], p.h[j], 1.0 / p.h[i],
+                                                                           1.0 / p.h[j]);
+          const Vec grad_W = grad * x_ij;  // grad_i W_ij
+          const double df = field[j] - field[i];
+          on_i.g += (weight[j] * df) * grad_W;  // w_j (f_j - f_i) grad_i W_ij
+          on_j.g += (weight[i] * df) * grad_W;  // w_i (f_i - f_j) grad_j W_ji, grad_j W_ji = -grad_i W_ij
         },
         [&](std::size_t j, const Terms& sum) { out[j] = sum.g; });
   }

@@ -37,6 +37,10 @@ class RateEvaluator {
   virtual void kernel_gradient_sum(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                                    const std::vector<double>& weight,
                                    std::vector<typename Particles<Dim>::Vec>& out) = 0;
+  /// out_i = sum_j weight_j (field_j - field_i) grad_i W_ij over the real particles (physics/gradient_sum.hpp).
+  virtual void kernel_gradient_difference(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
+                                          const std::vector<double>& weight, const std::vector<double>& field,
+                                          std::vector<typename Particles<Dim>::Vec>& out) = 0;
   /// Material strength, eqs. (S2)-(S5) of physics/strength.hpp: adds the
   /// deviatoric stress's terms to p.dv_dt and p.de_dt (after pair_rates),
   /// sets p.dS_dt and strain_rate; shear_modulus per real particle

@@ -33,6 +33,11 @@ class Rates final : public RateEvaluator<Dim> {
                            const std::vector<double>& weight, std::vector<typename Particles<Dim>::Vec>& out) override {
     gradient_.compute(p, pairs, weight, out);
   }
+  void kernel_gradient_difference(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
+                                  const std::vector<double>& weight, const std::vector<double>& field,
+                                  std::vector<typename Particles<Dim>::Vec>& out) override {
+    gradient_.compute_difference(p, pairs, weight, field, out);
+  }
   void strength_rates(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const std::vector<double>& shear_modulus,
                       std::vector<double>& strain_rate, const PressureTerms& terms, const HoopStrength& hoop) override {
     strength_.compute(p, pairs, shear_modulus, strain_rate, terms, hoop);

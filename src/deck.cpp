@@ -545,6 +545,7 @@ void bind_case(const Entry& e, Deck& d) {
   e.assign("title", d.title);
   e.assign("dimension", d.dimension);
   e.assign("geometry", d.geometry);
+  e.assign("axis_factor_difference", d.axis_factor_difference);
 }
 
 void bind_numerics(const Entry& e, Deck& d) {

@@ -147,7 +147,8 @@ struct Deck {
   std::filesystem::path file;
   std::string title;
   int dimension{};
-  std::string geometry;            ///< "planar" or "axisymmetric" (2D: x = (r, z), physics/axisymmetric.hpp)
+  std::string geometry;                 ///< "planar" or "axisymmetric" (2D: x = (r, z), physics/axisymmetric.hpp)
+  bool axis_factor_difference = false;  ///< RZ: (A3b) instead of (A3) (physics/axisymmetric.hpp)
   std::string scheme;              ///< "buruchenko2002" (eqs. 3-5), "summation_density" or "gradh" (physics/gradh.hpp)
   physics::GradHParameters gradh;  ///< [gradh]
   std::string kernel;

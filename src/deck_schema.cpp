@@ -61,6 +61,12 @@ std::vector<KeySpec> declare_keys() {
       choice("case", "geometry", geometries())
           .doc("planar, or axisymmetric for a 2D deck in (r, z): x[0] = r >= 0 is the radius, x[1] = z the "
                "axis, particles are rings, the axis r = 0 a mirror (physics/axisymmetric.hpp)"),
+      key("case", "axis_factor_difference", T::boolean)
+          .by_default("false")
+          .doc("RZ only (ignored in planar runs): the hoop terms' axis factor g in the difference form (A3b), sum_j "
+               "V_j (R_j - R_i) dW/dr, "
+               "instead of the plain sum (A3): the same inside, ~0.5 instead of 0 at a free surface (solids: "
+               "the Taylor bar's foot); physics/axisymmetric.hpp"),
 
       choice("numerics", "scheme", schemes())
           .doc("the SPH equations (physics/gradh.hpp); gradh is the preset for strong gas shocks (README, "

@@ -130,8 +130,8 @@ Simulation<Dim>::Simulation(const Deck& deck) : p_(particles_from_deck<Dim>(deck
       [&](auto* rule) { smoothing_rule_ = std::remove_pointer_t<decltype(rule)>::make(rule_parameters); });
   if constexpr (Dim == 2)
     if (deck.geometry == physics::AxisymmetricGeometry::choice.name)
-      axisymmetric_ = std::make_unique<physics::Axisymmetric>(*rates_,
-                                                              settings_.density == physics::DensityMode::summation);
+      axisymmetric_ = std::make_unique<physics::Axisymmetric>(
+          *rates_, settings_.density == physics::DensityMode::summation, deck.axis_factor_difference);
   boundaries_ = boundaries_from_deck<Dim>(deck);
   neighbours_.set_skin(deck.neighbour_skin * interaction_radius());
   // Images are made for the particles within cutoff + skin of a boundary (and

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -372,6 +373,37 @@ TEST_CASE("RZ strength conserves energy to round-off: the hoop work of (A9) is (
     CHECK(std::abs(axial) < 1e-13 * axial_scale);
     return 0;
   });
+}
+
+TEST_CASE(
+    "the axis factor at a free surface: the plain sum (A3) is the missing neighbours' share, the "
+    "difference form (A3b) the kernel's one-sided moment; both 1 inside",
+    "[axisymmetric]") {
+  const auto outer = [](const std::string& text) {
+    return driver::with_simulation<2>(deck_of("free_surface_g", text), [](auto& sim) {
+      const auto& p = sim.particles();
+      const auto& g = sim.axisymmetric()->slope();
+      double outer_min = 1e9, outer_max = -1e9, inside = 0.0, axis = 0.0;
+      for (std::size_t i = 0; i < p.real(); ++i) {
+        const double r = p.x[i][0];
+        if (r > 0.8 - 0.05) outer_min = std::min(outer_min, g[i][0]), outer_max = std::max(outer_max, g[i][0]);
+        if (r > 2 * h && r < 0.8 - 2 * h) inside = std::max(inside, std::abs(g[i][0] - 1.0));
+        if (r < 0.05) axis = g[i][0];
+      }
+      CHECK(inside < 2e-3);
+      return std::array<double, 3>{outer_min, outer_max, axis};
+    });
+  };
+  const auto plain = outer(free_solid());
+  std::string text = free_solid();
+  const std::string geometry = "geometry = \"axisymmetric\"\n";
+  text.replace(text.find(geometry), geometry.size(), geometry + "axis_factor_difference = true\n");
+  const auto difference = outer(text);
+  INFO("outer column: plain " << plain[0] << ", difference [" << difference[0] << ", " << difference[1] << "]");
+  CHECK(plain[1] < -1.0);  // measured -4.46 (clamped to 0: no hoop terms)
+  CHECK(difference[0] > 0.3);
+  CHECK(difference[1] < 0.7);                               // measured 0.4996
+  CHECK(difference[2] == Approx(plain[2]).epsilon(1e-12));  // next to the axis the same (0.32 at r = h/4)
 }
 
 TEST_CASE(
