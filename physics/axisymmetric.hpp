@@ -30,7 +30,9 @@
 //        (~0.5) at a free surface (Taylor foot +3 %). Not the default: the validated hydro
 //        decks were measured with (A3), and the zinc RZ deck without a density floor then
 //        stopped at 9.9 us with rho < 0 in a failed axis ring (v_r ~ 0: its planar
-//        continuity, not a hoop term).
+//        continuity, not a hoop term); with the strength deck's floor rho0/100 it ran to
+//        25.9 us (cone vertex 90.25, 128.59 mm at 18.2, 25.9 us, hole 11.21 mm; with (A3)
+//        93.60, 126.19, 11.59 mm).
 //   (A4) dv_r,i/dt += g_i P_i / (rho_i R_i)              (hoop stress)
 //   (A5) de_i/dt  -= g_i P_i v_r,i / (rho_i R_i)
 //   (A6) drho_i/dt = (d eta_i/dt) / (2 pi R_i) - g_i rho_i v_r,i / R_i
