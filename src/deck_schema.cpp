@@ -76,6 +76,12 @@ std::vector<KeySpec> declare_keys() {
       choice("case", "geometry", geometries())
           .doc("planar, or axisymmetric for a 2D deck in (r, z): x[0] = r >= 0 is the radius, x[1] = z the "
                "axis, particles are rings, the axis r = 0 a mirror (physics/axisymmetric.hpp)"),
+      key("case", "axis_factor_difference", T::boolean)
+          .by_default("false")
+          .doc("RZ only (ignored in planar runs): the hoop terms' axis factor g in the difference form (A3b), sum_j "
+               "V_j (R_j - R_i) dW/dr, "
+               "instead of the plain sum (A3): the same inside, ~0.5 instead of 0 at a free surface (solids: "
+               "the Taylor bar's foot); physics/axisymmetric.hpp"),
 
       choice("numerics", "scheme", schemes())
           .doc("the SPH equations (physics/gradh.hpp); gradh is the preset for strong gas shocks (README, "
@@ -707,12 +713,12 @@ std::vector<TableRule> declare_rules() {
          if (e.text("strength") == physics::NoStrength::choice.name || !scheme_is_gradh(d)) return std::nullopt;
          return "'" + e.text("strength") + "'";
        }},
-      {"material", nullptr, nullptr, "strength",
-       "\"none\" in case.geometry = \"axisymmetric\" (the hoop terms of the deviatoric stress are not "
-       "implemented yet; run the solid in 3D)",
+      {"artificial_stress", nullptr, nullptr, "form",
+       "\"isotropic\" with case.geometry = \"axisymmetric\" (the tensor form (T1)-(T5) has no RZ form: no hoop "
+       "component; physics/axisymmetric.hpp)",
        [axisymmetric](const Entry& e, const Deck& d) -> Got {
-         if (e.text("strength") == physics::NoStrength::choice.name || !axisymmetric(d)) return std::nullopt;
-         return "'" + e.text("strength") + "'";
+         if (!axisymmetric(d) || e.text("form") != physics::TensorArtificialStress::choice.name) return std::nullopt;
+         return std::string("\"tensor\"");
        }},
       {"boundary", "type", "wall", "normal", "a non-zero vector", non_zero("normal")},
       {"boundary", "type", "symmetry", "normal", "a non-zero vector", non_zero("normal")},
