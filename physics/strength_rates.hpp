@@ -201,84 +201,101 @@ class StrengthRates {
       }
       const double inverse_reference = tensor ? artificial.template inverse_reference<Kernel>() : 0.0;
       const double support = Kernel::support;
-      const bool normalised = normalised_;
-      accumulate_symmetric(
-          pairs, n, all, own_, slots_, [](std::size_t, Terms&) {},
-          [&](std::size_t i, std::size_t j, Terms& on_i, Terms& on_j) {
-            const Vec x_ij = p.x[i] - p.x[j];
-            const double r2 = x_ij.squaredNorm(), reach = support * std::max(p.h[i], p.h[j]);
-            if (r2 >= reach * reach) return;  // a skin pair of the Verlet list
-            const double r = std::sqrt(r2);
-            const double grad = Symmetrisation::template grad_factor<Kernel>(r, p.h[i], p.h[j], inv_h_[i], inv_h_[j]);
-            const Vec grad_W = grad * x_ij;                                                // grad_i W_ij = -grad_j W_ji
-            const Matrix stress = (b_[j] * weighted_[i] + b_[i] * weighted_[j]).matrix();  // (S4)
-            Vec force = stress * grad_W;
-            const Vec v_ij = p.v[i] - p.v[j];
-            if (tensor && (tense_[i] || tense_[j])) {
-              const double fn = artificial.template repulsion<Kernel>(r / (0.5 * (p.h[i] + p.h[j])), inverse_reference);
-              const Vec R_i_grad = fn * (R_[i].matrix() * grad_W), R_j_grad = fn * (R_[j].matrix() * grad_W);
-              force += R_i_grad + R_j_grad;                // (T4)
-              on_i.energy -= p.m[j] * v_ij.dot(R_i_grad);  // (T5), i side
-              on_j.energy -= p.m[i] * v_ij.dot(R_j_grad);  // (T5), j side
-            }
-            on_i.acceleration += p.m[j] * force;
-            on_j.acceleration -= p.m[i] * force;
-            const Matrix gradient = v_ij * grad_W.transpose();  // (S3): v_ij (x) grad_i W_ij = v_ji (x) grad_j W_ji
-            on_i.gradient += (p.m[j] * b_[j]) * gradient;
-            on_j.gradient += (p.m[i] * b_[i]) * gradient;
-            if (normalised) {  // (S3n): x_ij (x) grad_i W_ij = x_ji (x) grad_j W_ji
-              const Matrix positions = x_ij * grad_W.transpose();
-              on_i.positions += (p.m[j] * b_[j]) * positions;
-              on_j.positions += (p.m[i] * b_[i]) * positions;
-            }
-          },
-          [&](std::size_t i, const Terms& sum) {
-            const double c_i = a_[i] * p.rho[i];
-            const Matrix L = -c_i * sum.gradient;  // (S3)
-            Matrix L_normalised = L;
-            if (normalised) {
-              const Matrix M = -c_i * sum.positions;
-              if (M.determinant() >= min_determinant) L_normalised = L * M.inverse();  // (S3n)
-            }
-            // RZ: p.rho[i] = eta_i, rho_i = eta_i / (2 pi R_i), 1/(rho_i R_i) = 2 pi / eta_i.
-            const double circumference = rz ? (*hoop.circumference)[i] : 0.0, g = rz ? (*hoop.axis_factor)[i] : 0.0;
-            const double eps_hoop = rz ? g * p.v[i][0] * (two_pi / circumference) : 0.0;                 // (A10)
-            const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L_normalised, p.S[i], shear_modulus[i], eps_hoop);  // (A11)
-            const double work = normalised ? stress_power(p.S[i], L, eps_hoop) : d.work;  // S:eps of (S3)
-            p.dv_dt[i] += sum.acceleration;  // (S4) (of sigma~ in RZ)
-            if (!rz) {
-              p.de_dt[i] += work / p.rho[i] + sum.energy;  // (S5), (T5)
-            } else {
-              const double S_hoop = -(p.S[i](0, 0) + p.S[i](Dim - 1, Dim - 1));  // (A9)
-              p.dv_dt[i][0] -= g * S_hoop * (two_pi / p.rho[i]);                // (A9)
-              p.de_dt[i] += work * (circumference / p.rho[i]);                   // (A12): S:eps / rho_i
-            }
-            p.dS_dt[i] = d.dS_dt;                       // (S2), (A11)
-            strain_rate[i] = d.equivalent_strain_rate;  // (S7)'s rate
-          });
+      // One instantiation each with and without (S3n): the plain pass carries no position sums.
+      const auto sum_pairs = [&](auto normalised_tag, auto& own, auto& slots) {
+        constexpr bool normalised = decltype(normalised_tag)::value;
+        using T = Terms<normalised>;
+        accumulate_symmetric(
+            pairs, n, all, own, slots, [](std::size_t, T&) {},
+            [&](std::size_t i, std::size_t j, T& on_i, T& on_j) {
+              const Vec x_ij = p.x[i] - p.x[j];
+              const double r2 = x_ij.squaredNorm(), reach = support * std::max(p.h[i], p.h[j]);
+              if (r2 >= reach * reach) return;  // a skin pair of the Verlet list
+              const double r = std::sqrt(r2);
+              const double grad = Symmetrisation::template grad_factor<Kernel>(r, p.h[i], p.h[j], inv_h_[i], inv_h_[j]);
+              const Vec grad_W = grad * x_ij;  // grad_i W_ij = -grad_j W_ji
+              const Matrix stress = (b_[j] * weighted_[i] + b_[i] * weighted_[j]).matrix();  // (S4)
+              Vec force = stress * grad_W;
+              const Vec v_ij = p.v[i] - p.v[j];
+              if (tensor && (tense_[i] || tense_[j])) {
+                const double fn = artificial.template repulsion<Kernel>(r / (0.5 * (p.h[i] + p.h[j])),
+                                                                        inverse_reference);
+                const Vec R_i_grad = fn * (R_[i].matrix() * grad_W), R_j_grad = fn * (R_[j].matrix() * grad_W);
+                force += R_i_grad + R_j_grad;                // (T4)
+                on_i.energy -= p.m[j] * v_ij.dot(R_i_grad);  // (T5), i side
+                on_j.energy -= p.m[i] * v_ij.dot(R_j_grad);  // (T5), j side
+              }
+              on_i.acceleration += p.m[j] * force;
+              on_j.acceleration -= p.m[i] * force;
+              const Matrix gradient = v_ij * grad_W.transpose();  // (S3): v_ij (x) grad_i W_ij = v_ji (x) grad_j W_ji
+              on_i.gradient += (p.m[j] * b_[j]) * gradient;
+              on_j.gradient += (p.m[i] * b_[i]) * gradient;
+              if constexpr (normalised) {  // (S3n): x_ij (x) grad_i W_ij = x_ji (x) grad_j W_ji
+                const Matrix positions = x_ij * grad_W.transpose();
+                on_i.positions += (p.m[j] * b_[j]) * positions;
+                on_j.positions += (p.m[i] * b_[i]) * positions;
+              }
+            },
+            [&](std::size_t i, const T& sum) {
+              const double c_i = a_[i] * p.rho[i];
+              const Matrix L = -c_i * sum.gradient;  // (S3)
+              Matrix L_normalised = L;
+              if constexpr (normalised) {
+                const Matrix M = -c_i * sum.positions;
+                if (M.determinant() >= min_determinant) L_normalised = L * M.inverse();  // (S3n)
+              }
+              // RZ: p.rho[i] = eta_i, rho_i = eta_i / (2 pi R_i), 1/(rho_i R_i) = 2 pi / eta_i.
+              const double circumference = rz ? (*hoop.circumference)[i] : 0.0, g = rz ? (*hoop.axis_factor)[i] : 0.0;
+              const double eps_hoop = rz ? g * p.v[i][0] * (two_pi / circumference) : 0.0;  // (A10)
+              const DeviatoricRate<Dim> d = deviatoric_rate<Dim>(L_normalised, p.S[i], shear_modulus[i],
+                                                                 eps_hoop);  // (A11)
+              double work = d.work;
+              if constexpr (normalised) work = stress_power(p.S[i], L, eps_hoop);  // S:eps of (S3)
+              p.dv_dt[i] += sum.acceleration;                                      // (S4) (of sigma~ in RZ)
+              if (!rz) {
+                p.de_dt[i] += work / p.rho[i] + sum.energy;  // (S5), (T5)
+              } else {
+                const double S_hoop = -(p.S[i](0, 0) + p.S[i](Dim - 1, Dim - 1));  // (A9)
+                p.dv_dt[i][0] -= g * S_hoop * (two_pi / p.rho[i]);                 // (A9)
+                p.de_dt[i] += work * (circumference / p.rho[i]);                   // (A12): S:eps / rho_i
+              }
+              p.dS_dt[i] = d.dS_dt;                       // (S2), (A11)
+              strain_rate[i] = d.equivalent_strain_rate;  // (S7)'s rate
+            });
+      };
+      if (normalised_) sum_pairs(std::true_type{}, own_normalised_, slots_normalised_);
+      else sum_pairs(std::false_type{}, own_, slots_);
     }
   }
 
  private:
-  struct Terms {
+  struct PlainTerms {
     Vec acceleration = Vec::Zero();
     Matrix gradient = Matrix::Zero();
-    Matrix positions = Matrix::Zero();  ///< (S3n)'s sum (normalised only)
-    double energy = 0.0;                ///< (T5)
-    void add(const Terms& o) {
+    double energy = 0.0;  ///< (T5)
+    void add(const PlainTerms& o) {
       acceleration += o.acceleration;
       gradient += o.gradient;
-      positions += o.positions;
       energy += o.energy;
     }
   };
+  struct NormalisedTerms : PlainTerms {
+    Matrix positions = Matrix::Zero();  ///< (S3n)'s sum
+    void add(const NormalisedTerms& o) {
+      PlainTerms::add(o);
+      positions += o.positions;
+    }
+  };
+  template <bool Normalised>
+  using Terms = std::conditional_t<Normalised, NormalisedTerms, PlainTerms>;
   static constexpr double min_determinant = 0.1;  ///< (S3n): below it the (S3) sum is kept
   bool normalised_ = false;
   static constexpr double two_pi = 6.28318530717958647692;  ///< as Axisymmetric::two_pi
   std::vector<double> a_, b_, inv_h_;
   std::vector<Tensor> weighted_, R_;
   std::vector<char> tense_;
-  std::vector<Terms> own_, slots_;
+  std::vector<PlainTerms> own_, slots_;
+  std::vector<NormalisedTerms> own_normalised_, slots_normalised_;
 };
 
 }  // namespace sph::physics
