@@ -1,8 +1,8 @@
 // Checkpoint and restart at the engine: the state a checkpoint holds is the
 // whole state, so restore_state() and k more cycles give bitwise the table
 // of a run that never stopped; on any thread count; for every kind of
-// boundary image (walls, periodic axes, a circular wall, symmetry planes) and every
-// smoothing-length rule with a state of its own. And the file refuses
+// boundary image (walls, periodic axes, a circular wall, symmetry planes), every
+// smoothing-length rule with a state of its own, and solids (strength, damage, RZ). And the file refuses
 // damage.
 #include <catch2/catch.hpp>
 
@@ -100,6 +100,15 @@ TEST_CASE("a restart continues bitwise, on any thread count", "[checkpoint]") {
     check_restart<1>(deck("sod.toml", {"numerics.scheme=summation_density"}), 80, 2, 2, 1);
   }
   SECTION("the explosion: a circular wall") { check_restart<2>(deck("explosion.toml"), 40, 2, 1, 2); }
+  SECTION("Cu/Al with strength and damage (S, plastic strain and its rate, D: history fields)") {
+    check_restart<2>(deck("cu_al_impact_damage.toml"), 60, 2, 1, 2);
+  }
+  SECTION("the expanding tube: the tensor artificial stress and the normalised velocity gradient") {
+    check_restart<2>(deck("expanding_tube.toml", {"numerics.velocity_gradient=normalised"}), 40, 1, 2, 1);
+  }
+  SECTION("the Taylor bar in RZ: strength's hoop terms, the wall, the axis mirror") {
+    check_restart<2>(deck("taylor_bar_rz.toml"), 40, 2, 1, 2);
+  }
   SECTION("the 3D blast: two symmetry planes (their corner images), walls and a periodic axis") {
     check_restart<3>(deck("symmetry_blast_3d.toml"), 10, 2, 1, 2);
   }
