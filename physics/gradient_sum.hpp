@@ -14,6 +14,7 @@
 // Summed atomic-free (physics/symmetric_pairs.hpp), so bitwise independent
 // of the thread count; grad_j W_ij = -grad_i W_ij gives j's term of a pair.
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "neighbour/pair_list.hpp"
@@ -31,26 +32,25 @@ class KernelGradientSum {
   /// has a value for every row (real and image).
   void compute(const Particles<Dim>& p, const neighbour::HalfPairList& pairs, const std::vector<double>& weight,
                std::vector<Vec>& out) {
-    const std::size_t n = p.real();
-    out.resize(n);
-    accumulate_symmetric(
-        pairs, n, p.size(), own_, slots_, [](std::size_t, Terms&) {},
-        [&](std::size_t i, std::size_t j, Terms& on_i, Terms& on_j) {
-          const Vec x_ij = p.x[i] - p.x[j];
-          const double r = x_ij.norm();
-          const double grad = Symmetrisation::template grad_factor<Kernel>(r, p.h[i], p.h[j], 1.0 / p.h[i],
-                                                                           1.0 / p.h[j]);
-          const Vec grad_W = grad * x_ij;  // grad_i W_ij
-          on_i.g += weight[j] * grad_W;
-          on_j.g -= weight[i] * grad_W;
-        },
-        [&](std::size_t j, const Terms& sum) { out[j] = sum.g; });
+    sum(p, pairs, out, [&](std::size_t i, std::size_t j) { return std::pair{weight[j], -weight[i]}; });
   }
 
   /// out[i] = sum_j weight[j] (field[j] - field[i]) grad_i W_ij for the real
   /// particles; `weight` and `field` have a value for every row.
   void compute_difference(const Particles<Dim>& p, const neighbour::HalfPairList& pairs,
                           const std::vector<double>& weight, const std::vector<double>& field, std::vector<Vec>& out) {
+    sum(p, pairs, out, [&](std::size_t i, std::size_t j) {
+      const double df = field[j] - field[i];
+      // w_j (f_j - f_i) grad_i W_ij on i; w_i (f_i - f_j) grad_j W_ji on j, grad_j W_ji = -grad_i W_ij
+      return std::pair{weight[j] * df, weight[i] * df};
+    });
+  }
+
+ private:
+  /// out[i] = sum_j c_ij grad_i W_ij, with (c on i, c on j along grad_i W_ij) = coefficients(i, j).
+  template <class Coefficients>
+  void sum(const Particles<Dim>& p, const neighbour::HalfPairList& pairs, std::vector<Vec>& out,
+           Coefficients coefficients) {
     const std::size_t n = p.real();
     out.resize(n);
     accumulate_symmetric(
@@ -61,9 +61,9 @@ class KernelGradientSum {
           const double grad = Symmetrisation::template grad_factor<Kernel>(r, p.h[i], p.h[j], 1.0 / p.h[i],
                                                                            1.0 / p.h[j]);
           const Vec grad_W = grad * x_ij;  // grad_i W_ij
-          const double df = field[j] - field[i];
-          on_i.g += (weight[j] * df) * grad_W;  // w_j (f_j - f_i) grad_i W_ij
-          on_j.g += (weight[i] * df) * grad_W;  // w_i (f_i - f_j) grad_j W_ji, grad_j W_ji = -grad_i W_ij
+          const auto [c_i, c_j] = coefficients(i, j);
+          on_i.g += c_i * grad_W;
+          on_j.g += c_j * grad_W;
         },
         [&](std::size_t j, const Terms& sum) { out[j] = sum.g; });
   }
