@@ -11,6 +11,8 @@
 
 namespace sph::physics {
 
+inline constexpr double two_pi = 6.28318530717958647692;
+
 inline double select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
 inline bool any(bool condition) { return condition; }
 inline double max(double a, double b) { return std::max(a, b); }

@@ -115,6 +115,7 @@
 #include <vector>
 
 #include "neighbour/pair_list.hpp"
+#include "physics/arithmetic.hpp"
 #include "physics/boundaries.hpp"
 #include "physics/choice.hpp"
 #include "physics/particles.hpp"
@@ -139,7 +140,7 @@ using Geometries = TypeList<PlanarGeometry, AxisymmetricGeometry>;
 class Axisymmetric {
  public:
   using Vec = Particles<2>::Vec;
-  static constexpr double two_pi = 6.28318530717958647692;
+  static constexpr double two_pi = physics::two_pi;
   static constexpr double r_min_factor = 1e-3;  ///< the floor of r in units of h
 
   /// The table of (A8) for the kernel of `rates`.

@@ -161,10 +161,6 @@ struct Particles {
     added.push_back(AddedField{name, unit, role, output, std::vector<T>(size(), zero_value<T>())});
     return std::get<std::vector<T>>(added.back().values);
   }
-  /// Whether the table has an added field `name`.
-  bool has_field(const std::string& name) const {
-    return std::any_of(added.begin(), added.end(), [&](const AddedField& a) { return a.name == name; });
-  }
   /// The added field `name` (std::out_of_range if there is none).
   template <class T>
   std::vector<T>& field(const std::string& name) {

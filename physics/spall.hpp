@@ -53,9 +53,10 @@ struct SpallCutoff {
   /// intact, 1 failed) is set when the model fails the particle; `clock` is
   /// the crossing times h/c it has spent below P_min in a row, advanced by
   /// `crossings` = dt c / h (0 at an evaluation that ends no step) and reset
-  /// when the pressure is back above P_min.
+  /// when the pressure is back above P_min. Without a cut-off (inactive) the
+  /// pressure is the EOS's, max(P, 0) for a particle failed otherwise (by damage).
   double apply(double pressure, double& failed, double& clock, double crossings) const {
-    if (failed == 0.0) {
+    if (failed == 0.0 && active()) {
       if (pressure >= minimum_pressure) {
         clock = 0.0;
       } else if (model == Model::instant) {

@@ -42,8 +42,8 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
             if (p.material[i] != static_cast<std::int64_t>(k)) continue;
             const EosState s = eos(p.rho[i], p.e[i]);
             // A failed particle (by the cut-off or the damage model, physics/damage.hpp) takes no tension.
-            p.pressure[i] = cut ? spall.apply(s.pressure, p.failed[i], p.spall_clock[i], dt * s.sound_speed / p.h[i])
-                                : (p.failed[i] != 0.0 ? std::max(s.pressure, 0.0) : s.pressure);
+            p.pressure[i] = spall.apply(s.pressure, p.failed[i], p.spall_clock[i],
+                                        cut ? dt * s.sound_speed / p.h[i] : 0.0);
             p.sound_speed[i] = s.sound_speed;
           }
         },

@@ -230,18 +230,6 @@ StrengthFields<Dim> add_strength_fields(Particles<Dim>& p, bool with_damage = fa
           &p.template add_field<double>("shear_modulus", "Pa", Role::constant, false),
           with_damage ? &p.template add_field<double>("damage", "-", Role::history, true) : nullptr};
 }
-/// The same fields of a table that has them (after a restart or a copy).
-template <int Dim>
-StrengthFields<Dim> strength_fields(Particles<Dim>& p) {
-  return {&p.template field<double>("plastic_strain"),
-          &p.template field<double>("strain_rate"),
-          &p.template field<double>("plastic_strain_rate"),
-          &p.template field<double>("von_mises_stress"),
-          &p.template field<double>("flow_stress"),
-          &p.template field<double>("shear_modulus"),
-          p.has_field("damage") ? &p.template field<double>("damage") : nullptr};
-}
-
 /// (S6)-(S7) over the real particles: S on the yield surface of its flow
 /// stress, 0 for a failed or melted particle or a material without strength.
 /// At a step's end (`step` > 0, the step's length) the plastic strain grows by

@@ -62,6 +62,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "neighbour/pair_list.hpp"
+#include "physics/arithmetic.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/pair_terms.hpp"
 #include "physics/particles.hpp"
@@ -290,7 +291,6 @@ class StrengthRates {
   using Terms = std::conditional_t<Normalised, NormalisedTerms, PlainTerms>;
   static constexpr double min_determinant = 0.1;  ///< (S3n): below it the (S3) sum is kept
   bool normalised_ = false;
-  static constexpr double two_pi = 6.28318530717958647692;  ///< as Axisymmetric::two_pi
   std::vector<double> a_, b_, inv_h_;
   std::vector<Tensor> weighted_, R_;
   std::vector<char> tense_;
