@@ -59,7 +59,7 @@ class PairRates {
   void compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs, const Viscosity& viscosity,
                const PressureTerms& terms = {});
 
- /// Whether compute() takes 8 partners per step (physics/pair_rows_avx512.cpp):
+  /// Whether compute() takes 8 partners per step (physics/pair_rows_avx512.cpp):
   /// by default wherever this build and CPU can; off = the scalar rows.
   bool vectorised() const { return vectorised_; }
   void set_vectorised(bool on) { vectorised_ = on && has_vector_rows<Dim, Viscosity>() && vector_rows_supported(); }
@@ -79,9 +79,9 @@ class PairRates {
   bool standard_continuity_ = false;
   std::vector<Terms> slots_;        ///< j-side terms of the remote pairs
   std::vector<Terms> accumulated_;  ///< per particle: own rows and local pairs (images included)
-  // per-particle factors hoisted out of the pair loop (images included)
-  std::vector<typename Form::template Factors<double>> factors_;
-  std::vector<double> volume_, stress_, inv_h_;
+  /// per particle (images included): the state the pair terms read, with
+  /// the factors hoisted out of the pair loop
+  std::vector<PackedPoint<Dim, Form>> points_;
   std::vector<std::size_t> block_order_;  ///< phase 1's order of the blocks
 };
 
@@ -109,16 +109,15 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::scalar_rows(const 
 }
 
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
-void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<Dim>& p, const neighbour::HalfPairList& pairs,
-                                                const Viscosity& viscosity, const PressureTerms& terms) {
+void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<Dim>& p,
+                                                                      const neighbour::HalfPairList& pairs,
+                                                                      const Viscosity& viscosity,
+                                                                      const PressureTerms& terms) {
   const std::size_t n = p.real();  // rows and sums of real particles only; ghosts are partners
   const std::size_t all = p.size();
   slots_.resize(pairs.remote_pairs());
   accumulated_.resize(all);
-  factors_.resize(all);
-  volume_.resize(all);
-  stress_.resize(all);
-  inv_h_.resize(all);
+  points_.resize(all);
   const auto* row_begin = pairs.row_begin.data();
   const auto* local_end = pairs.local_end.data();
   const auto* remote_begin = pairs.remote_begin.data();
@@ -132,33 +131,24 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   const auto pairs_of = [&](std::size_t b) { return row_begin[std::min(n, (b + 1) * block)] - row_begin[b * block]; };
   std::stable_sort(block_order_.begin(), block_order_.end(),
                    [&](std::size_t a, std::size_t b) { return pairs_of(a) > pairs_of(b); });
-  static_assert(sizeof(Vec) == Dim * sizeof(double), "positions and velocities as Dim doubles each");
-  const Arrays arrays{reinterpret_cast<const double*>(p.x.data()),
-                      reinterpret_cast<const double*>(p.v.data()),
-                      p.rho.data(),
-                      p.h.data(),
-                      inv_h_.data(),
-                      p.sound_speed.data(),
-                      p.m.data(),
-                      volume_.data(),
-                      stress_.data(),
-                      factors_.data(),
-                      accumulated_.data(),
-                      slots_.data(),
-                      row_begin,
-                      local_end,
-                      remote_begin,
-                      partner};
+  const Arrays arrays{points_.data(), accumulated_.data(), slots_.data(), row_begin, local_end, remote_begin, partner};
 #pragma omp parallel
   {
-    // Phase 0: per-particle factors, so the pair loop has no divisions by them.
+    // Phase 0: each particle's record, with the per-particle factors, so the
+    // pair loop has no divisions by them.
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < all; ++k) {
       const double pressure = p.pressure[k] - terms.background_pressure;
-      factors_[k] = Form::factors(pressure, p.rho[k], p.m[k]);
-      stress_[k] = artificial_stress.stress(pressure, p.rho[k]);
-      volume_[k] = standard_continuity_ ? p.m[k] : p.m[k] / p.rho[k];  // (3') or (3)
-      inv_h_[k] = 1.0 / p.h[k];
+      PairPoint<double, Dim, Form>& point = points_[k].point;
+      for (int a = 0; a < Dim; ++a) {
+        point.x[a] = p.x[k][a];
+        point.v[a] = p.v[k][a];
+      }
+      point.rho = p.rho[k], point.h = p.h[k], point.inv_h = 1.0 / p.h[k], point.sound_speed = p.sound_speed[k];
+      point.m = p.m[k];
+      point.volume = standard_continuity_ ? p.m[k] : p.m[k] / p.rho[k];  // (3') or (3)
+      point.stress = artificial_stress.stress(pressure, p.rho[k]);
+      point.factors = Form::factors(pressure, p.rho[k], p.m[k]);
     }
     // The block scheme is written out here and in physics/density.hpp: a
     // shared helper taking the row as a lambda was slower (perf/README.md).

@@ -42,21 +42,29 @@ using simd::D8;
 
 /// field[stride * j] for the 8 partners j of `index`, by 8 scalar loads
 /// (faster than vgatherdpd on this CPU: perf/README.md).
-D8 gather(const double* field, __m256i index_times_stride) {
+[[gnu::always_inline]] inline D8 gather(const double* field, __m256i index_times_stride) {
   alignas(32) int j[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(j), index_times_stride);
   return D8(_mm512_setr_pd(field[j[0]], field[j[1]], field[j[2]], field[j[3]], field[j[4]], field[j[5]], field[j[6]],
                            field[j[7]]));
 }
 
+/// index times a constant stride (a shift for a power of two).
+template <int Stride>
+[[gnu::always_inline]] inline __m256i times(__m256i index) {
+  if constexpr (Stride == 1) return index;
+  else if constexpr ((Stride & (Stride - 1)) == 0) return _mm256_slli_epi32(index, __builtin_ctz(Stride));
+  else return _mm256_mullo_epi32(index, _mm256_set1_epi32(Stride));
+}
+
 /// The N components of a field of N doubles per particle (a vector, N = Dim;
-/// a symmetric tensor, N = Voigt<Dim>::components) for the 8 partners of
-/// `index`. With N = 2 each partner's two components are one 16-byte load,
-/// and two permutes split them: 10 instructions instead of 16 loads and 14
-/// inserts.
-template <int N>
-void gather_vectors(const double* field, __m256i index, D8 (&out)[N]) {
-  const __m256i index_dim = _mm256_mullo_epi32(index, _mm256_set1_epi32(N));
+/// a symmetric tensor, N = Voigt<Dim>::components), or of the first N of
+/// each Stride doubles, for the 8 partners of `index`. With N = 2 each
+/// partner's two components are one 16-byte load, and two permutes split
+/// them: 10 instructions instead of 16 loads and 14 inserts.
+template <int N, int Stride = N>
+[[gnu::always_inline]] inline void gather_vectors(const double* field, __m256i index, D8 (&out)[N]) {
+  const __m256i index_dim = times<Stride>(index);
   if constexpr (N == 2) {
     alignas(32) int j[8];
     _mm256_store_si256(reinterpret_cast<__m256i*>(j), index_dim);
@@ -75,27 +83,63 @@ void gather_vectors(const double* field, __m256i index, D8 (&out)[N]) {
   }
 }
 
-/// A per-particle record of N doubles (the form's factors) for 8 partners.
-template <class Record, class PackRecord>
-PackRecord gather_record(const Record* records, __m256i index) {
-  constexpr int fields = sizeof(Record) / sizeof(double);
-  static_assert(sizeof(Record) == fields * sizeof(double) && sizeof(PackRecord) == fields * sizeof(D8),
-                "a record is its doubles, in order");
-  const __m256i scaled = _mm256_mullo_epi32(index, _mm256_set1_epi32(fields));
-  D8 lanes[fields];
-  for (int f = 0; f < fields; ++f) lanes[f] = gather(reinterpret_cast<const double*>(records) + f, scaled);
-  PackRecord pack;
-  std::memcpy(static_cast<void*>(&pack), lanes, sizeof pack);
-  return pack;
+/// The positions of lanes outside `live` moved infinitely far away.
+template <int Dim>
+[[gnu::always_inline]] inline void far_outside(__mmask8 live, D8 (&x)[Dim]) {
+  for (int k = 0; k < Dim; ++k)
+    x[k] = D8(_mm512_mask_blend_pd(live, _mm512_set1_pd(std::numeric_limits<double>::infinity()), x[k].v));
 }
 
-/// The positions of the partners in `live` lanes of `index`; the other
-/// lanes are infinitely far away, so they never interact.
-template <int Dim>
-void positions(const double* x, __m256i index, __mmask8 live, D8 (&out)[Dim]) {
-  gather_vectors<Dim>(x, index, out);
-  for (int k = 0; k < Dim; ++k)
-    out[k] = D8(_mm512_mask_blend_pd(live, _mm512_set1_pd(std::numeric_limits<double>::infinity()), out[k].v));
+/// The positions of the partners in `live` lanes of `index` (Stride doubles
+/// a particle); the other lanes are infinitely far away, so they never interact.
+template <int Dim, int Stride = Dim>
+[[gnu::always_inline]] inline void positions(const double* x, __m256i index, __mmask8 live, D8 (&out)[Dim]) {
+  gather_vectors<Dim, Stride>(x, index, out);
+  far_outside<Dim>(live, out);
+}
+
+/// Rows r0..r7 (8 doubles each) transposed in place: afterwards r[f] holds
+/// field f of the 8 rows, lane l from row l. 24 shuffles: pairs of rows
+/// interleaved, then pairs of pairs, then the 256-bit halves.
+[[gnu::always_inline]] inline void transpose8(__m512d (&r)[8]) {
+  __m512d t[8];
+  for (int k = 0; k < 4; ++k) {
+    t[2 * k] = _mm512_unpacklo_pd(r[2 * k], r[2 * k + 1]);      // fields 0 2 4 6 of rows 2k, 2k+1
+    t[2 * k + 1] = _mm512_unpackhi_pd(r[2 * k], r[2 * k + 1]);  // fields 1 3 5 7
+  }
+  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  __m512d u[8];
+  for (int k = 0; k < 2; ++k) {                                               // rows 4k..4k+3
+    u[4 * k + 0] = _mm512_permutex2var_pd(t[4 * k], even, t[4 * k + 2]);      // fields 0, 4
+    u[4 * k + 1] = _mm512_permutex2var_pd(t[4 * k], odd, t[4 * k + 2]);       // fields 2, 6
+    u[4 * k + 2] = _mm512_permutex2var_pd(t[4 * k + 1], even, t[4 * k + 3]);  // fields 1, 5
+    u[4 * k + 3] = _mm512_permutex2var_pd(t[4 * k + 1], odd, t[4 * k + 3]);   // fields 3, 7
+  }
+  constexpr int field_of[4] = {0, 2, 1, 3};  // u[k]'s low field (its high one is 4 more)
+  for (int k = 0; k < 4; ++k) {
+    r[field_of[k]] = _mm512_shuffle_f64x2(u[k], u[4 + k], 0x44);      // low 256 bits of each: rows 0-3, 4-7
+    r[field_of[k] + 4] = _mm512_shuffle_f64x2(u[k], u[4 + k], 0xEE);  // high 256 bits
+  }
+}
+
+/// The records (whole 64-byte rows, 64-byte aligned) of the 8 partners of
+/// `index` as one pack: by 512-bit loads and 8x8 transposes, 8 fields at a
+/// time, instead of a load and an insert per field and partner.
+template <class Record, class Pack>
+[[gnu::always_inline]] inline void gather_points(const Record* records, __m256i index, Pack& out) {
+  constexpr int rows = sizeof(Record) / 64, fields = sizeof(Pack) / sizeof(D8);
+  static_assert(sizeof(Record) == 64 * rows && alignof(Record) == 64 && fields <= 8 * rows,
+                "records of whole 64-byte rows, holding the pack's fields in order");
+  alignas(32) int j[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(j), index);
+  D8 lanes[8 * rows];
+  for (int row = 0; row < rows; ++row) {
+    __m512d r[8];
+    for (int l = 0; l < 8; ++l) r[l] = _mm512_load_pd(reinterpret_cast<const double*>(records + j[l]) + 8 * row);
+    transpose8(r);
+    for (int f = 0; f < 8; ++f) lanes[8 * row + f] = D8(r[f]);
+  }
+  std::memcpy(static_cast<void*>(&out), lanes, sizeof out);
 }
 
 /// A record of `terms` doubles, and its pack of `terms` D8 (one lane per pair).
@@ -113,14 +157,14 @@ struct Record {
   }
   /// j's terms of the `lanes` live lanes added to their destinations at[l],
   /// field by field (distinct: the partners of a row differ, so no two lanes meet).
-  static void add_to(const PackTerms& t, double* const* at, int lanes) {
+  [[gnu::always_inline]] static void add_to(const PackTerms& t, double* const* at, int lanes) {
     alignas(64) double field[terms][8];  // field f of lane l, as the pack holds them
     std::memcpy(field, &t, sizeof field);
     for (int l = 0; l < lanes; ++l)
       for (int f = 0; f < terms; ++f) at[l][f] += field[f][l];
   }
   /// i's terms, summed over the lanes (in a fixed order), added to its record.
-  static void add_own(const PackTerms& own, double* mine) {
+  [[gnu::always_inline]] static void add_own(const PackTerms& own, double* mine) {
     D8 field[terms];
     std::memcpy(static_cast<void*>(field), &own, sizeof field);
     for (int f = 0; f < terms; ++f) mine[f] += simd::sum(field[f]);
@@ -129,17 +173,19 @@ struct Record {
 
 /// The row scheme of this file's head comment, for the rows [first, last)
 /// of one block of one pass. The pass gives its records (Terms, PackTerms),
-/// positions and smoothing lengths (x, h, for the sift), accumulators and
-/// slots, and point(i), points(index, live), pair(point_i, points_j, own,
-/// on_j) and add_to(on_j, at, lanes).
+/// positions and smoothing lengths for the sift (sift_x(), sift_h(), with
+/// x_stride and h_stride doubles a particle), accumulators and slots, and
+/// point(i), points_of(index, live), pair(point_i, points_j, own, on_j) and
+/// add_to(on_j, at, lanes).
 template <int Dim, class Kernel, class Pass>
 void run_rows(const Pass& pass, std::size_t first, std::size_t last) {
   using Terms = typename Pass::Terms;
   using Records = Record<Terms, typename Pass::PackTerms>;
   constexpr int terms = Records::terms;
   constexpr std::size_t piece = 64;  // list pairs sifted at a time (pass 1), so pass 2 runs over interacting ones
-  const double* const x = pass.x;
-  const double* const h = pass.h;
+  constexpr int x_stride = Pass::x_stride, h_stride = Pass::h_stride;  // doubles a particle
+  const double* const x = pass.sift_x();
+  const double* const h = pass.sift_h();
   double* const accumulated = reinterpret_cast<double*>(pass.accumulated);
   double* const slots = reinterpret_cast<double*>(pass.slots);
   const std::size_t *const row_begin = pass.row_begin, *const local_end_of = pass.local_end,
@@ -169,12 +215,12 @@ void run_rows(const Pass& pass, std::size_t first, std::size_t last) {
         const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1);
         const __m256i j = _mm256_maskz_loadu_epi32(live, partner + s);
         D8 x_j[Dim], r2 = 0.0;
-        positions<Dim>(x, j, live, x_j);
+        positions<Dim, x_stride>(x, j, live, x_j);
         for (int k = 0; k < Dim; ++k) {
           const D8 x_ij = point_i.x[k] - x_j[k];
           r2 += x_ij * x_ij;
         }
-        const __mmask8 inside = within_reach<Kernel>(r2, D8(point_i.h), gather(h, j)).m;
+        const __mmask8 inside = within_reach<Kernel>(r2, D8(point_i.h), gather(h, times<h_stride>(j))).m;
         const __m512i at_position = _mm512_add_epi64(_mm512_set1_epi64(static_cast<long long>(s)), lane);
         const __mmask8 local = _mm512_cmplt_epu64_mask(at_position,
                                                        _mm512_set1_epi64(static_cast<long long>(local_end)));
@@ -192,7 +238,7 @@ void run_rows(const Pass& pass, std::size_t first, std::size_t last) {
         const int lanes = count - k >= 8 ? 8 : count - k;
         const __mmask8 live = static_cast<__mmask8>((1u << lanes) - 1);
         typename Pass::PackTerms on_j;
-        pass.pair(point_i, pass.points(_mm256_maskz_loadu_epi32(live, near + k), live), own, on_j);
+        pass.pair(point_i, pass.points_of(_mm256_maskz_loadu_epi32(live, near + k), live), own, on_j);
         pass.add_to(on_j, at + k, lanes);
       }
     }
@@ -214,41 +260,35 @@ struct PressurePass : PairArrays<Dim, Form> {
   const Viscosity& viscosity;
   const PairStress& pair_stress;
 
+  /// The sift reads x and h from the records.
+  using Packed = PackedPoint<Dim, Form>;
+  static constexpr int x_stride = sizeof(Packed) / sizeof(double), h_stride = x_stride;
+  static_assert(sizeof(PairPoint<double, Dim, Form>) / sizeof(double) == sizeof(PairPoint<D8, Dim, Form>) / sizeof(D8),
+                "a pack of points holds the record's doubles as lanes, in order");
+  const double* sift_x() const { return this->points[0].point.x; }
+  const double* sift_h() const { return &this->points[0].point.h; }
+
   /// Particle i, for the pair terms. (PairArrays::point does the same; a
   /// copy here, because compiled for AVX-512 it must not become the inline
   /// function the scalar build links.)
-  PairPoint<double, Dim, Form> point(std::size_t i) const {
-    PairPoint<double, Dim, Form> p;
-    for (int k = 0; k < Dim; ++k) {
-      p.x[k] = this->x[Dim * i + k];
-      p.v[k] = this->v[Dim * i + k];
-    }
-    p.rho = this->rho[i], p.h = this->h[i], p.inv_h = this->inv_h[i], p.sound_speed = this->sound_speed[i];
-    p.m = this->m[i], p.volume = this->volume[i], p.stress = this->stress[i], p.factors = this->factors[i];
-    return p;
-  }
+  PairPoint<double, Dim, Form> point(std::size_t i) const { return this->points[i].point; }
 
   /// The partners in `live` lanes of `index` (the others far away, j = 0).
-  PairPoint<D8, Dim, Form> points(__m256i index, __mmask8 live) const {
+  [[gnu::always_inline]] PairPoint<D8, Dim, Form> points_of(__m256i index, __mmask8 live) const {
     PairPoint<D8, Dim, Form> p;
-    positions<Dim>(this->x, index, live, p.x);
-    gather_vectors<Dim>(this->v, index, p.v);
-    p.rho = gather(this->rho, index), p.h = gather(this->h, index), p.inv_h = gather(this->inv_h, index);
-    p.sound_speed = gather(this->sound_speed, index), p.m = gather(this->m, index);
-    p.volume = gather(this->volume, index), p.stress = gather(this->stress, index);
-    p.factors = gather_record<typename Form::template Factors<double>, typename Form::template Factors<D8>>(
-        this->factors, index);
+    gather_points(this->points, index, p);
+    far_outside<Dim>(live, p.x);
     return p;
   }
 
-  void pair(const PairPoint<double, Dim, Form>& i, const PairPoint<D8, Dim, Form>& j, PackTerms& own,
-            PackTerms& on_j) const {
+  [[gnu::always_inline]] void pair(const PairPoint<double, Dim, Form>& i, const PairPoint<D8, Dim, Form>& j,
+                                   PackTerms& own, PackTerms& on_j) const {
     pair_terms<Kernel, Symmetrisation>(i, j, viscosity, pair_stress, own, on_j);
   }
 
   /// j's terms added to their destinations: in 2D by a transpose to 32-byte
   /// records (transpose, record), otherwise field by field.
-  static void add_to(const PackTerms& t, double* const* at, int lanes) {
+  [[gnu::always_inline]] static void add_to(const PackTerms& t, double* const* at, int lanes) {
     if constexpr (Dim == 2) {
       __m512d records[4];
       transpose(t, records);
@@ -292,6 +332,10 @@ struct StrengthPass : StrengthArrays<Dim, Normalised> {
   static constexpr int C = Voigt<Dim>::components;
   const StrengthPairStress& stress;
 
+  static constexpr int x_stride = Dim, h_stride = 1;  // the sift's x and h: the arrays
+  const double* sift_x() const { return this->x; }
+  const double* sift_h() const { return this->h; }
+
   /// Particle i (a copy of StrengthArrays::point, for the reason PressurePass::point gives);
   /// R only with the tensor artificial stress on, which alone reads it.
   StrengthPoint<double, Dim> point(std::size_t i) const {
@@ -310,7 +354,7 @@ struct StrengthPass : StrengthArrays<Dim, Normalised> {
   }
 
   /// The partners in `live` lanes of `index` (the others far away, j = 0).
-  StrengthPoint<D8, Dim> points(__m256i index, __mmask8 live) const {
+  [[gnu::always_inline]] StrengthPoint<D8, Dim> points_of(__m256i index, __mmask8 live) const {
     StrengthPoint<D8, Dim> p;
     positions<Dim>(this->x, index, live, p.x);
     gather_vectors<Dim>(this->v, index, p.v);
@@ -327,12 +371,12 @@ struct StrengthPass : StrengthArrays<Dim, Normalised> {
     return p;
   }
 
-  void pair(const StrengthPoint<double, Dim>& i, const StrengthPoint<D8, Dim>& j, PackTerms& own,
-            PackTerms& on_j) const {
+  [[gnu::always_inline]] void pair(const StrengthPoint<double, Dim>& i, const StrengthPoint<D8, Dim>& j, PackTerms& own,
+                                   PackTerms& on_j) const {
     strength_pair_terms<Kernel, Symmetrisation>(i, j, stress, own, on_j);
   }
 
-  static void add_to(const PackTerms& t, double* const* at, int lanes) {
+  [[gnu::always_inline]] static void add_to(const PackTerms& t, double* const* at, int lanes) {
     Record<Terms, PackTerms>::add_to(t, at, lanes);
   }
 };

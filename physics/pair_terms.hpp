@@ -211,29 +211,28 @@ template <class Kernel, class Symmetrisation, class Form, class Viscosity, int D
   return inside;
 }
 
+/// One particle's PairPoint<double> in a record of whole 64-byte rows (8
+/// doubles each; the tail is padding): phase 0 of the pair loop writes them,
+/// so a partner is read from two or three cache lines instead of one line per
+/// field, and the 8-lane rows read 8 partners' records with 512-bit loads and
+/// transpose them (physics/pair_rows_avx512.cpp: gather_points).
+template <int Dim, class Form>
+struct alignas(64) PackedPoint {
+  PairPoint<double, Dim, Form> point;
+};
+
 /// The arrays of one pair-rate evaluation as plain pointers: what the rows of
-/// a block read (the state, phase 0's factors, the pair list) and write (the
+/// a block read (the particles' records, the pair list) and write (the
 /// accumulators of the block's particles, the slots of its remote pairs).
 template <int Dim, class Form>
 struct PairArrays {
-  const double *x, *v;  ///< Dim per particle
-  const double *rho, *h, *inv_h, *sound_speed, *m, *volume, *stress;
-  const typename Form::template Factors<double>* factors;
+  const PackedPoint<Dim, Form>* points;  ///< images included
   PairTerms<double, Dim>* accumulated;
   PairTerms<double, Dim>* slots;
   const std::size_t *row_begin, *local_end, *remote_begin;
   const std::uint32_t* partner;
 
-  PairPoint<double, Dim, Form> point(std::size_t j) const {
-    PairPoint<double, Dim, Form> p;
-    for (int k = 0; k < Dim; ++k) {
-      p.x[k] = x[Dim * j + k];
-      p.v[k] = v[Dim * j + k];
-    }
-    p.rho = rho[j], p.h = h[j], p.inv_h = inv_h[j], p.sound_speed = sound_speed[j];
-    p.m = m[j], p.volume = volume[j], p.stress = stress[j], p.factors = factors[j];
-    return p;
-  }
+  PairPoint<double, Dim, Form> point(std::size_t j) const { return points[j].point; }
 };
 
 /// Rows [first, last) of one block with 8 partners per step (AVX-512F),
