@@ -44,6 +44,21 @@ struct HalfPairList {
   std::size_t pairs() const { return partner.size(); }
   std::size_t remote_pairs() const { return remote_begin.empty() ? 0 : remote_begin.back(); }
 
+  /// Thread t's share (of `threads`) of a pair loop over the rows of the n
+  /// real particles: the blocks [first_block, last_block), a contiguous run
+  /// split where the pairs before a block come nearest to t/threads of all,
+  /// and its particles [first, last) for the per-particle phases before and
+  /// after the rows (the last share also takes the images, [n, all)). One
+  /// thread then writes a block's particle records, rows, accumulators and
+  /// sums in every phase, so they stay in its core's cache: with blocks
+  /// handed out dynamically they moved between the cores, and each thread ran
+  /// its rows 11-23 % slower than alone (perf/README.md). The shares change
+  /// only which thread does a block, never a sum.
+  struct Share {
+    std::size_t first_block, last_block, first, last;
+  };
+  Share share(int t, int threads, std::size_t n, std::size_t all) const;
+
   /// After the rows are filled: order each row local-first (keeping the
   /// builder's order within each part), then finish_local_first().
   void finish();
@@ -51,6 +66,26 @@ struct HalfPairList {
   /// remote pairs and transpose them (deterministic counting sort).
   void finish_local_first();
 };
+
+inline HalfPairList::Share HalfPairList::share(int t, int threads, std::size_t n, std::size_t all) const {
+  if (row_begin.empty()) return {0, 0, 0, t + 1 >= threads ? all : 0};
+  const std::size_t blocks = (n + block - 1) / block;
+  const auto pairs_before = [&](std::size_t b) { return row_begin[std::min(n, b * block)]; };
+  const auto start = [&](int u) -> std::size_t {  // the block boundary nearest to u/threads of the pairs
+    if (u <= 0) return 0;
+    if (u >= threads) return blocks;
+    const std::size_t target = pairs_before(blocks) * static_cast<std::size_t>(u) / static_cast<std::size_t>(threads);
+    std::size_t b = 0;
+    while (b < blocks && pairs_before(b + 1) <= target) ++b;
+    if (b < blocks && target - pairs_before(b) > pairs_before(b + 1) - target) ++b;
+    return b;
+  };
+  Share s;
+  s.first_block = start(t), s.last_block = start(t + 1);
+  s.first = std::min(n, s.first_block * block);
+  s.last = t + 1 >= threads ? all : std::min(n, s.last_block * block);
+  return s;
+}
 
 inline void HalfPairList::finish() {
   const std::size_t n = particles();

@@ -25,6 +25,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <omp.h>
+
 #include "neighbour/pair_list.hpp"
 #include "physics/choice.hpp"
 #include "physics/particles.hpp"
@@ -46,9 +48,10 @@ class SummationDensity {
     const std::size_t block = neighbour::HalfPairList::block;
 #pragma omp parallel
     {
-#pragma omp for schedule(dynamic, 1)
-      for (std::size_t first = 0; first < n; first += block) {
-        const std::size_t last = std::min(first + block, n);
+      // this thread's blocks, then its particles (HalfPairList::share)
+      const neighbour::HalfPairList::Share share = pairs.share(omp_get_thread_num(), omp_get_num_threads(), n, n);
+      for (std::size_t b = share.first_block; b < share.last_block; ++b) {
+        const std::size_t first = b * block, last = std::min(first + block, n);
         std::fill(sum_.begin() + first, sum_.begin() + std::min(first + block, p.size()), 0.0);
         for (std::size_t i = first; i < last; ++i) {
           const double hi = p.h[i];
@@ -73,8 +76,8 @@ class SummationDensity {
       }
       const auto* col_begin = pairs.col_begin.data();
       const auto* col_slot = pairs.col_slot.data();
-#pragma omp for schedule(static)
-      for (std::size_t j = 0; j < n; ++j) {
+#pragma omp barrier
+      for (std::size_t j = share.first; j < share.last; ++j) {
         double rho = sum_[j];
         for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) rho += slots_[col_slot[k]];
         p.rho[j] = rho;

@@ -36,6 +36,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <omp.h>
+
 #include "neighbour/pair_list.hpp"
 #include "physics/artificial_stress.hpp"
 #include "physics/pair_terms.hpp"
@@ -82,7 +84,6 @@ class PairRates {
   /// per particle (images included): the state the pair terms read, with
   /// the factors hoisted out of the pair loop
   std::vector<PackedPoint<Dim, Form>> points_;
-  std::vector<std::size_t> block_order_;  ///< phase 1's order of the blocks
 };
 
 template <int Dim, class Kernel, class Viscosity, class Form, class Symmetrisation>
@@ -126,18 +127,14 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   PairStress stress{artificial_stress, 0.0};
   if (artificial_stress.active()) stress.inverse_reference = artificial_stress.template inverse_reference<Kernel>();
   const std::size_t block = neighbour::HalfPairList::block;
-  block_order_.resize((n + block - 1) / block);
-  for (std::size_t b = 0; b < block_order_.size(); ++b) block_order_[b] = b;
-  const auto pairs_of = [&](std::size_t b) { return row_begin[std::min(n, (b + 1) * block)] - row_begin[b * block]; };
-  std::stable_sort(block_order_.begin(), block_order_.end(),
-                   [&](std::size_t a, std::size_t b) { return pairs_of(a) > pairs_of(b); });
   const Arrays arrays{points_.data(), accumulated_.data(), slots_.data(), row_begin, local_end, remote_begin, partner};
 #pragma omp parallel
   {
+    // This thread's blocks and particles, the same in every phase (HalfPairList::share).
+    const neighbour::HalfPairList::Share share = pairs.share(omp_get_thread_num(), omp_get_num_threads(), n, all);
     // Phase 0: each particle's record, with the per-particle factors, so the
     // pair loop has no divisions by them.
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < all; ++k) {
+    for (std::size_t k = share.first; k < share.last; ++k) {
       const double pressure = p.pressure[k] - terms.background_pressure;
       PairPoint<double, Dim, Form>& point = points_[k].point;
       for (int a = 0; a < Dim; ++a) {
@@ -150,13 +147,13 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
       point.stress = artificial_stress.stress(pressure, p.rho[k]);
       point.factors = Form::factors(pressure, p.rho[k], p.m[k]);
     }
+#pragma omp barrier
     // The block scheme is written out here and in physics/density.hpp: a
     // shared helper taking the row as a lambda was slower (perf/README.md).
-    // Phase 1: blocks of rows, those with the most pairs first, so that the
-    // threads finish together (any order gives the same sums).
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t k = 0; k < block_order_.size(); ++k) {
-      const std::size_t first = block_order_[k] * block, last = std::min(first + block, n);
+    // Phase 1: this thread's blocks of rows, in order (any order and any
+    // thread gives the same sums).
+    for (std::size_t b = share.first_block; b < share.last_block; ++b) {
+      const std::size_t first = b * block, last = std::min(first + block, n);
       std::fill(accumulated_.begin() + first, accumulated_.begin() + std::min(first + block, all), Terms{});
       if constexpr (has_vector_rows<Dim, Viscosity>())
         if (vectorised_) {
@@ -165,11 +162,11 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
         }
       scalar_rows(arrays, first, last, viscosity, stress);
     }
-    // Phase 2: remote slots by column (implicit barrier above).
+#pragma omp barrier
+    // Phase 2: remote slots by column.
     const auto* col_begin = pairs.col_begin.data();
     const auto* col_slot = pairs.col_slot.data();
-#pragma omp for schedule(static)
-    for (std::size_t j = 0; j < n; ++j) {
+    for (std::size_t j = share.first; j < std::min(share.last, n); ++j) {
       Terms sum = accumulated_[j];
       for (std::size_t k = col_begin[j]; k < col_begin[j + 1]; ++k) sum.add(slots_[col_slot[k]]);
       p.dv_dt[j] = Eigen::Map<const Vec>(sum.acceleration);

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <omp.h>
+
 #include "neighbour/pair_list.hpp"
 
 namespace sph::physics {
@@ -56,17 +58,17 @@ void accumulate_symmetric_rows(const neighbour::HalfPairList& pairs, std::size_t
   own.resize(all);
   slots.resize(pairs.remote_pairs());
   const std::size_t block = neighbour::HalfPairList::block;
-  const std::size_t blocks = (n + block - 1) / block;
 #pragma omp parallel
   {
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < blocks; ++b) {
+    // this thread's blocks, then its particles (HalfPairList::share)
+    const neighbour::HalfPairList::Share share = pairs.share(omp_get_thread_num(), omp_get_num_threads(), n, n);
+    for (std::size_t b = share.first_block; b < share.last_block; ++b) {
       const std::size_t first = b * block, last = std::min(first + block, n);
       std::fill(own.begin() + first, own.begin() + std::min(first + block, all), Terms{});
       rows(first, last);
     }
-#pragma omp for schedule(static)
-    for (std::size_t j = 0; j < n; ++j) {
+#pragma omp barrier
+    for (std::size_t j = share.first; j < share.last; ++j) {
       Terms sum = own[j];
       for (std::size_t k = pairs.col_begin[j]; k < pairs.col_begin[j + 1]; ++k) sum.add(slots[pairs.col_slot[k]]);
       finish(j, sum);
