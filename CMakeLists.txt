@@ -52,9 +52,9 @@ if(SPH_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Two files are compiled for AVX-512 where the compiler has it: the 8-lane
-# list filter (neighbour/candidate_filter_avx512.cpp) and pair rows
-# (physics/pair_rows_avx512.cpp). The program asks the CPU before it uses
+# Three files are compiled for AVX-512 where the compiler has it: the 8-lane
+# list filter (neighbour/candidate_filter_avx512.cpp), pair rows
+# (physics/pair_rows_avx512.cpp) and EOS rows (physics/eos_rows_avx512.cpp). The program asks the CPU before it uses
 # them and runs the scalar code elsewhere.
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx512f -mavx512dq -mavx512vl" SPH_COMPILER_HAS_AVX512)

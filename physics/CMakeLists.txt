@@ -7,9 +7,12 @@ target_link_libraries(sph_physics PUBLIC sph_neighbour Eigen3::Eigen OpenMP::Ope
 # The pair rows with 8 partners per step (AVX-512): see the top-level
 # SPH_AVX512; the CPU is asked at run time (pair_terms.hpp:
 # vector_rows_supported).
+# The equations of state 8 particles at a time (eos_rows.hpp), without fused
+# multiply-adds so that they are bitwise the scalar ones.
 if(SPH_AVX512)
-  target_sources(sph_physics PRIVATE pair_rows_avx512.cpp)
+  target_sources(sph_physics PRIVATE pair_rows_avx512.cpp eos_rows_avx512.cpp)
   set_source_files_properties(pair_rows_avx512.cpp PROPERTIES COMPILE_OPTIONS "${SPH_AVX512_FLAGS}")
+  set_source_files_properties(eos_rows_avx512.cpp PROPERTIES COMPILE_OPTIONS "${SPH_AVX512_FLAGS};-ffp-contract=off")
 endif()
 
 if(BUILD_TESTING)

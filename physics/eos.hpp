@@ -7,23 +7,33 @@
 #include <string>
 #include <variant>
 
+#include "physics/arithmetic.hpp"
 #include "physics/choice.hpp"
 
 namespace sph::physics {
 
-struct EosState {
-  double pressure;
-  double sound_speed;
+/// Pressure and sound speed of one state (T = double), or of a pack of
+/// states (T = 8 lanes: physics/eos_rows_avx512.cpp). Each EOS writes its
+/// formulas once, as state<T>, with physics/arithmetic.hpp's operations, in
+/// the same order of operations for both, so the packs are bitwise the
+/// scalar results (that file is built without fused multiply-adds).
+template <class T>
+struct EosStateOf {
+  T pressure;
+  T sound_speed;
 };
+using EosState = EosStateOf<double>;
 
 /// Ideal gas P = (gamma - 1) rho e (the paper's shock tube and explosion).
 struct IdealGas {
   static constexpr Choice choice{"ideal_gas", "P = (gamma - 1) rho e (the paper's shock tube and explosion)"};
   static constexpr bool energy_from_zero = true;  ///< e >= 0 (physics/state_update.hpp: find_negative_energy)
   double gamma = 1.4;
-  EosState operator()(double rho, double e) const {
-    const double p = (gamma - 1.0) * rho * e;
-    return {p, std::sqrt(std::max(gamma * (gamma - 1.0) * e, 0.0))};
+  EosState operator()(double rho, double e) const { return state(rho, e); }
+  template <class T>
+  EosStateOf<T> state(T rho, T e) const {
+    const T p = (gamma - 1.0) * rho * e, c2 = gamma * (gamma - 1.0) * e;
+    return {p, sqrt(select(c2 < 0.0, T(0.0), c2))};  // std::max(c2, 0): a NaN stays NaN
   }
 };
 
@@ -35,8 +45,10 @@ struct IsothermalGas {
   double sound_speed = 1.0;
   double reference_density = 0.0;
   double reference_pressure = 0.0;
-  EosState operator()(double rho, double /*e*/) const {
-    return {reference_pressure + sound_speed * sound_speed * (rho - reference_density), sound_speed};
+  EosState operator()(double rho, double e) const { return state(rho, e); }
+  template <class T>
+  EosStateOf<T> state(T rho, T /*e*/) const {
+    return {reference_pressure + sound_speed * sound_speed * (rho - reference_density), T(sound_speed)};
   }
 };
 
@@ -59,12 +71,14 @@ struct MieGruneisen {
 
   double c0_squared() const { return k1 / rho0; }
 
-  EosState operator()(double rho, double e) const {
-    const double mu = rho / rho0 - 1.0;
-    const bool compressed = mu >= 0.0;
-    const double f = compressed ? mu * (k1 + mu * (k2 + mu * k3)) : k1 * mu;
-    const double df = compressed ? k1 + mu * (2.0 * k2 + 3.0 * mu * k3) : k1;
-    double G, dG;
+  EosState operator()(double rho, double e) const { return state(rho, e); }
+  template <class T>
+  EosStateOf<T> state(T rho, T e) const {
+    const T mu = rho / rho0 - 1.0;
+    const auto compressed = mu >= 0.0;
+    const T f = select(compressed, mu * (k1 + mu * (k2 + mu * k3)), k1 * mu);
+    const T df = select(compressed, k1 + mu * (2.0 * k2 + 3.0 * mu * k3), T(k1));
+    T G, dG;
     if (form == Form::consistent) {
       G = 1.0 - gamma0 * mu / (2.0 * (1.0 + mu));
       dG = -gamma0 / (2.0 * (1.0 + mu) * (1.0 + mu));
@@ -72,9 +86,13 @@ struct MieGruneisen {
       G = 1.0 - 0.5 * gamma0 * mu;
       dG = -0.5 * gamma0;
     }
-    const double p = f * G + gamma0 * rho0 * e;  // eq. (9)
-    const double c2 = (df * G + f * dG) / rho0 + gamma0 * rho0 * p / (rho * rho);
-    return {p, std::sqrt(std::max(c2, 0.01 * c0_squared()))};  // a NaN c2 stays NaN (std::max), for the state check
+    const T p = f * G + gamma0 * rho0 * e;  // eq. (9)
+    const T c2 = (df * G + f * dG) / rho0 + gamma0 * rho0 * p / (rho * rho);
+    const double floor =
+        0.01 *
+        (k1 /
+         rho0);  // (0.1 c0)^2; not c0_squared(): no inline function of the 8-lane file may stand in for a scalar copy
+    return {p, sqrt(select(c2 < floor, T(floor), c2))};  // std::max(c2, floor): a NaN c2 stays NaN, for the state check
   }
 };
 

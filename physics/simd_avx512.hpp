@@ -33,6 +33,7 @@ inline D8& operator-=(D8& a, D8 b) { return a = a - b; }
 inline D8& operator*=(D8& a, D8 b) { return a = a * b; }
 inline M8 operator<(D8 a, D8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
 inline M8 operator>(D8 a, D8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+inline M8 operator>=(D8 a, D8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
 
 inline D8 select(M8 condition, D8 if_true, D8 if_false) {
   return D8(_mm512_mask_blend_pd(condition.m, if_false.v, if_true.v));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "physics/eos.hpp"
+#include "physics/eos_rows.hpp"
 #include "physics/particles.hpp"
 #include "physics/spall.hpp"
 
@@ -31,20 +32,40 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
   // One parallel region; each material's loop is split statically and the
   // threads go on to the next material without waiting (nowait), so a
   // thread's share is its half of the table whichever materials fill it.
+  // The EOS takes a chunk 8 particles at a time where the CPU can
+  // (physics/eos_rows.hpp: bitwise the scalar EOS), then the cut-off the
+  // chunk's particles one by one.
+  constexpr std::size_t chunk = 512;
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  const bool vectorised = eos_vector_rows_supported();
 #pragma omp parallel
   for (std::size_t k = 0; k < eos_of_material.size(); ++k) {
     const SpallCutoff spall = k < spall_of_material.size() ? spall_of_material[k] : SpallCutoff{};
     const bool cut = spall.active();
+    const auto mine = static_cast<std::int64_t>(k);
     std::visit(
         [&](const auto& eos) {
 #pragma omp for schedule(static) nowait
-          for (std::size_t i = 0; i < n; ++i) {
-            if (p.material[i] != static_cast<std::int64_t>(k)) continue;
-            const EosState s = eos(p.rho[i], p.e[i]);
+          for (std::size_t c = 0; c < chunks; ++c) {
+            const std::size_t first = c * chunk, last = std::min(n, first + chunk);
+            bool done = false;
+            if constexpr (has_eos_vector_rows())
+              if (vectorised) {
+                eos_vector_rows(eos, p.rho.data(), p.e.data(), p.material.data(), mine, first, last, p.pressure.data(),
+                                p.sound_speed.data());
+                done = true;
+              }
+            for (std::size_t i = first; i < last && !done; ++i) {
+              if (p.material[i] != mine) continue;
+              const EosState s = eos(p.rho[i], p.e[i]);
+              p.pressure[i] = s.pressure, p.sound_speed[i] = s.sound_speed;
+            }
             // A failed particle (by the cut-off or the damage model, physics/damage.hpp) takes no tension.
-            p.pressure[i] = spall.apply(s.pressure, p.failed[i], p.spall_clock[i],
-                                        cut ? dt * s.sound_speed / p.h[i] : 0.0);
-            p.sound_speed[i] = s.sound_speed;
+            for (std::size_t i = first; i < last; ++i) {
+              if (p.material[i] != mine) continue;
+              p.pressure[i] = spall.apply(p.pressure[i], p.failed[i], p.spall_clock[i],
+                                          cut ? dt * p.sound_speed[i] / p.h[i] : 0.0);
+            }
           }
         },
         eos_of_material[k]);

@@ -2,10 +2,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
 #include "physics/eos.hpp"
+#include "physics/eos_rows.hpp"
 
 using sph::physics::EosState;
 using sph::physics::IdealGas;
@@ -32,8 +35,7 @@ double pressure_along_isentrope(const Eos& eos, double rho, double e, double d) 
 template <class Eos>
 double c2_isentrope_fd(const Eos& eos, double rho, double e, double rel_step = 1e-4) {
   const double d = rel_step * rho;
-  return (pressure_along_isentrope(eos, rho, e, d) - pressure_along_isentrope(eos, rho, e, -d)) /
-         (2.0 * d);
+  return (pressure_along_isentrope(eos, rho, e, d) - pressure_along_isentrope(eos, rho, e, -d)) / (2.0 * d);
 }
 
 MieGruneisen material(const std::string& name, MieGruneisen::Form form) {
@@ -43,9 +45,7 @@ MieGruneisen material(const std::string& name, MieGruneisen::Form form) {
   return m;
 }
 
-const char* form_name(MieGruneisen::Form f) {
-  return f == MieGruneisen::Form::consistent ? "consistent" : "literal";
-}
+const char* form_name(MieGruneisen::Form f) { return f == MieGruneisen::Form::consistent ? "consistent" : "literal"; }
 
 }  // namespace
 
@@ -169,14 +169,12 @@ TEST_CASE("MieGruneisen: pressure matches eq. (9) for each form", "[eos][mg]") {
   for (double mu : {0.1, 0.5}) {
     const double e = 3e6;
     const double f = cb.k1 * mu + cb.k2 * mu * mu + cb.k3 * mu * mu * mu;
-    CHECK(cb(r0 * (1 + mu), e).pressure ==
-          Approx(f * (1 - g * mu / (2 * (1 + mu))) + g * r0 * e).epsilon(1e-12));
+    CHECK(cb(r0 * (1 + mu), e).pressure == Approx(f * (1 - g * mu / (2 * (1 + mu))) + g * r0 * e).epsilon(1e-12));
     CHECK(ca(r0 * (1 + mu), e).pressure == Approx(f * (1 - g * mu / 2) + g * r0 * e).epsilon(1e-12));
   }
   // tension: cold term is k1 mu alone
   const double mu = -0.03;
-  CHECK(cb(r0 * (1 + mu), 0.0).pressure ==
-        Approx(cb.k1 * mu * (1 - g * mu / (2 * (1 + mu)))).epsilon(1e-12));
+  CHECK(cb(r0 * (1 + mu), 0.0).pressure == Approx(cb.k1 * mu * (1 - g * mu / (2 * (1 + mu)))).epsilon(1e-12));
   CHECK(ca(r0 * (1 + mu), 0.0).pressure == Approx(ca.k1 * mu * (1 - g * mu / 2)).epsilon(1e-12));
 }
 
@@ -265,4 +263,54 @@ TEST_CASE("MieGruneisen: worked copper example (notes §7.2)", "[eos][mg]") {
   CHECK(sa.sound_speed == Approx(3800.0).epsilon(0.01));
   // and neither is the sqrt(k1/rho) shortcut (3.06 km/s)
   CHECK(sb.sound_speed > 1.2 * std::sqrt(b.k1 / (b.rho0 * (1.0 + mu))));
+}
+
+// The 8-lane EOS rows (physics/eos_rows.hpp) against the scalar EOS, bit for
+// bit: compressed and expanded states, floors, negative and NaN energies,
+// two materials interleaved, and chunk ends that are not a multiple of 8.
+TEST_CASE("eos_vector_rows: bitwise the scalar EOS, only the material's particles written", "[eos][simd]") {
+  if (!sph::physics::eos_vector_rows_supported()) {
+    WARN("no AVX-512 in this build or CPU: the scalar EOS alone runs");
+    return;
+  }
+  MieGruneisen copper, literal;
+  REQUIRE(table1_material("copper", copper));
+  literal = copper;
+  literal.form = MieGruneisen::Form::literal;
+  IdealGas gas;
+  gas.gamma = 5.0 / 3.0;
+  IsothermalGas water;
+  water.sound_speed = 1480.0, water.reference_density = 1000.0, water.reference_pressure = 1e5;
+  const std::size_t n = 203;  // 25 packs and a tail of 3
+  std::vector<double> rho(n), e(n);
+  std::vector<std::int64_t> material(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i) / n;
+    rho[i] = copper.rho0 * (0.3 + 1.6 * s);  // mu from -0.7 to +0.9
+    e[i] = (i % 7 == 0 ? -1.0 : 1.0) * 1e5 * (1.0 + 37.0 * s * s);
+    material[i] = static_cast<std::int64_t>((i * 5) % 3 == 0);  // materials 0 and 1, interleaved
+  }
+  e[17] = std::nan(""), rho[40] = std::nan("");
+  const auto check = [&](const auto& eos, const char* name) {
+    INFO(name);
+    for (const std::size_t first : {std::size_t{0}, std::size_t{5}}) {
+      std::vector<double> p(n, -7.0), c(n, -7.0);
+      sph::physics::eos_vector_rows(eos, rho.data(), e.data(), material.data(), 1, first, n, p.data(), c.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        INFO("particle " << i << ", rows from " << first);
+        if (i < first || material[i] != 1) {
+          CHECK(p[i] == -7.0);  // untouched
+          CHECK(c[i] == -7.0);
+          continue;
+        }
+        const EosState s = eos(rho[i], e[i]);
+        CHECK(std::memcmp(&p[i], &s.pressure, sizeof(double)) == 0);
+        CHECK(std::memcmp(&c[i], &s.sound_speed, sizeof(double)) == 0);
+      }
+    }
+  };
+  check(copper, "Mie-Gruneisen, consistent");
+  check(literal, "Mie-Gruneisen, literal");
+  check(gas, "ideal gas");
+  check(water, "isothermal");
 }
