@@ -20,6 +20,7 @@
 //      set_bounded_displacement (boundary images), (b) also needs d1 <= skin.
 // Geometry only.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -74,6 +75,8 @@ class VerletValidity {
   bool still_valid(const double* x, std::size_t n, double cutoff) const;
   void assign_groups(std::size_t n, double radius);
   bool groups_valid(double cutoff, double d1) const;
+  /// Rule (b)'s group pairs of the last build (near_*), made at its first use.
+  void find_near_groups() const;
   /// The group of cell key k, or no_group for an empty cell.
   std::size_t group_of_cell(std::uint64_t k) const {
     if (!cell_group_.empty()) return cell_group_[k] == static_cast<Index>(no_group) ? no_group : cell_group_[k];
@@ -100,6 +103,15 @@ class VerletValidity {
   std::uint64_t group_cells_[Dim] = {};  ///< cells per axis
   mutable std::vector<double> bounds_;
   static constexpr int stride = 4 * Dim;
+  /// The farthest cells rule (b) looks at, in cells along each axis (groups_valid: span < 5).
+  static constexpr long max_reach = 4;
+  /// Per group g, in [near_begin_[g], near_begin_[g + 1]): the groups g' whose
+  /// cells are at most max_reach cells away along every axis, with key(g') >=
+  /// key(g), and that distance (the largest of the axes' |offset|), ascending.
+  mutable std::vector<std::size_t> near_begin_;
+  mutable std::vector<Index> near_group_;
+  mutable std::vector<std::uint8_t> near_reach_;
+  mutable bool near_found_ = false;
 };
 
 template <int Dim>
@@ -184,54 +196,93 @@ bool VerletValidity<Dim>::groups_valid(double cutoff, double d1) const {
   // rebuild saves, so rebuild instead.
   if (!(span < 5.0)) return false;
   const long reach = static_cast<long>(span);
+  if (!near_found_) find_near_groups();
   // Every group pair is checked; the answer (all pairs safe) does not depend
   // on which thread finds a failure first.
   bool valid = true;
 #pragma omp parallel for schedule(dynamic, 64) reduction(&& : valid)
   for (std::size_t g = 0; g < groups_; ++g) {
     if (!valid) continue;  // this thread already found an unsafe pair
-    long offset[Dim];
     const double* p = b + g * stride;
-    long cell[Dim];
-    std::uint64_t key = group_key_[g];
-    for (int a = 0; a < Dim; ++a) cell[a] = static_cast<long>(key % group_cells_[a]), key /= group_cells_[a];
-    for (int a = 0; a < Dim; ++a) offset[a] = -reach;
-    while (true) {
-      bool inside = true;
-      std::uint64_t k = 0;
-      for (int a = Dim - 1; a >= 0; --a) {
-        const long c = cell[a] + offset[a];
-        inside = inside && c >= 0 && c < static_cast<long>(group_cells_[a]);
-        k = k * group_cells_[a] + static_cast<std::uint64_t>(c);
+    for (std::size_t e = near_begin_[g]; e < near_begin_[g + 1] && near_reach_[e] <= reach; ++e) {
+      const double* q = b + near_group_[e] * stride;
+      double gap_sq = 0.0, approach_sq = 0.0;
+      for (int a = 0; a < Dim; ++a) {
+        const double gap = std::max({0.0, q[2 * Dim + a] - p[3 * Dim + a], p[2 * Dim + a] - q[3 * Dim + a]});
+        gap_sq += gap * gap;
+        const double rel = std::max(std::abs(p[a] - q[Dim + a]), std::abs(p[Dim + a] - q[a]));
+        approach_sq += rel * rel;
       }
-      if (inside && k >= group_key_[g]) {
-        const std::size_t other = group_of_cell(k);
-        if (other != no_group) {
-          const double* q = b + other * stride;
-          double gap_sq = 0.0, approach_sq = 0.0;
-          for (int a = 0; a < Dim; ++a) {
-            const double gap = std::max({0.0, q[2 * Dim + a] - p[3 * Dim + a], p[2 * Dim + a] - q[3 * Dim + a]});
-            gap_sq += gap * gap;
-            const double rel = std::max(std::abs(p[a] - q[Dim + a]), std::abs(p[Dim + a] - q[a]));
-            approach_sq += rel * rel;
-          }
-          if (gap_sq < cutoff_sq && approach_sq > allowed_sq) {
-            valid = false;
-            break;
-          }
-        }
+      if (gap_sq < cutoff_sq && approach_sq > allowed_sq) {
+        valid = false;
+        break;
       }
-      int a = 0;  // next offset vector
-      while (a < Dim && offset[a] == reach) offset[a++] = -reach;
-      if (a == Dim) break;
-      ++offset[a];
     }
   }
   return valid;
 }
 
 template <int Dim>
+void VerletValidity<Dim>::find_near_groups() const {
+  // the offsets of a cube of max_reach cells, nearest first
+  std::vector<std::array<long, Dim>> offsets;
+  for (long d = 0; d <= max_reach; ++d) {
+    std::array<long, Dim> o;
+    o.fill(-d);
+    while (true) {
+      long chebyshev = 0;
+      for (int a = 0; a < Dim; ++a) chebyshev = std::max(chebyshev, std::abs(o[a]));
+      if (chebyshev == d) offsets.push_back(o);
+      int a = 0;  // next offset vector
+      while (a < Dim && o[a] == d) o[a++] = -d;
+      if (a == Dim) break;
+      ++o[a];
+    }
+  }
+  std::vector<std::size_t> count(groups_ + 1, 0);
+  near_begin_.assign(groups_ + 1, 0);
+  // twice: count, then fill (each group's entries in the offsets' order)
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      for (std::size_t g = 0; g < groups_; ++g) near_begin_[g + 1] = near_begin_[g] + count[g];
+      near_group_.resize(near_begin_[groups_]);
+      near_reach_.resize(near_begin_[groups_]);
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t g = 0; g < groups_; ++g) {
+      long cell[Dim];
+      std::uint64_t key = group_key_[g];
+      for (int a = 0; a < Dim; ++a) cell[a] = static_cast<long>(key % group_cells_[a]), key /= group_cells_[a];
+      std::size_t at = near_begin_[g], found = 0;
+      for (const auto& o : offsets) {
+        bool inside = true;
+        std::uint64_t k = 0;
+        long chebyshev = 0;
+        for (int a = Dim - 1; a >= 0; --a) {
+          const long c = cell[a] + o[a];
+          inside = inside && c >= 0 && c < static_cast<long>(group_cells_[a]);
+          k = k * group_cells_[a] + static_cast<std::uint64_t>(c);
+          chebyshev = std::max(chebyshev, std::abs(o[a]));
+        }
+        if (!inside || k < group_key_[g]) continue;
+        const std::size_t other = group_of_cell(k);
+        if (other == no_group) continue;
+        if (pass == 1) {
+          near_group_[at] = static_cast<Index>(other);
+          near_reach_[at] = static_cast<std::uint8_t>(chebyshev);
+          ++at;
+        }
+        ++found;
+      }
+      if (pass == 0) count[g] = found;
+    }
+  }
+  near_found_ = true;
+}
+
+template <int Dim>
 void VerletValidity<Dim>::assign_groups(std::size_t n, double radius) {
+  near_found_ = false;  // find_near_groups at the first use of rule (b)
   // Cells of edge group_edge * R over the build positions' bounding box; each
   // occupied cell is one group, numbered in ascending cell key.
   double lo[Dim], hi[Dim];
