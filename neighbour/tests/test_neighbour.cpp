@@ -193,6 +193,51 @@ TEST_CASE("transpose lists every remote slot once, owners ascending", "[neighbou
   for (int c : seen) REQUIRE(c == 1);
 }
 
+// HalfPairList::share: every block goes to exactly one thread, in contiguous
+// runs in thread order, each run's pairs within a block of its fair part, and
+// the particles' shares cover [0, all) once (the images with the last thread).
+TEST_CASE("pair-loop shares: contiguous runs of blocks, every block and particle once, balanced by pairs",
+          "[neighbour][share]") {
+  const std::size_t n = 9000, images = 37, all = n + images;  // 5 blocks, the last part-full
+  auto x = random_points<2>(n, 5);
+  for (std::size_t k = 0; k < 2 * 2000; ++k) x[k] *= 0.5;  // the first 2000 points denser: blocks differ
+  const auto l = brute_force_pairs<2>(x.data(), n, 0.03);
+  const std::size_t blocks = (n + HalfPairList::block - 1) / HalfPairList::block;
+  const auto pairs_of = [&](std::size_t b) {
+    return l.row_begin[std::min(n, (b + 1) * HalfPairList::block)] - l.row_begin[b * HalfPairList::block];
+  };
+  std::size_t largest = 0;
+  for (std::size_t b = 0; b < blocks; ++b) largest = std::max(largest, pairs_of(b));
+  for (const int threads : {1, 2, 3, 5, 8}) {
+    INFO(threads << " threads");
+    std::vector<int> block_seen(blocks, 0), particle_seen(all, 0);
+    std::size_t next_block = 0, next_particle = 0;
+    for (int t = 0; t < threads; ++t) {
+      const HalfPairList::Share s = l.share(t, threads, n, all);
+      REQUIRE(s.first_block == next_block);  // contiguous, in thread order
+      REQUIRE(s.last_block >= s.first_block);
+      REQUIRE(s.first == next_particle);
+      next_block = s.last_block, next_particle = s.last;
+      std::size_t pairs = 0;
+      for (std::size_t b = s.first_block; b < s.last_block; ++b) ++block_seen[b], pairs += pairs_of(b);
+      for (std::size_t k = s.first; k < s.last; ++k) ++particle_seen[k];
+      // the split points sit at the block boundary nearest to t / threads of the pairs
+      CHECK(static_cast<double>(pairs) <= static_cast<double>(l.pairs()) / threads + static_cast<double>(largest));
+    }
+    REQUIRE(next_block == blocks);
+    REQUIRE(next_particle == all);
+    for (int c : block_seen) REQUIRE(c == 1);
+    for (int c : particle_seen) REQUIRE(c == 1);
+  }
+  // no list yet: nothing to share but the particles, all with the last thread
+  const HalfPairList empty;
+  const HalfPairList::Share first = empty.share(0, 2, 0, 5), last = empty.share(1, 2, 0, 5);
+  CHECK(first.first == 0);
+  CHECK(first.last == 0);
+  CHECK(last.last == 5);
+  CHECK(last.first_block == last.last_block);
+}
+
 namespace {
 
 /// n random points kicked by random velocities for 200 steps: after every
