@@ -127,7 +127,8 @@ void PairRates<Dim, Kernel, Viscosity, Form, Symmetrisation>::compute(Particles<
   PairStress stress{artificial_stress, 0.0};
   if (artificial_stress.active()) stress.inverse_reference = artificial_stress.template inverse_reference<Kernel>();
   const std::size_t block = neighbour::HalfPairList::block;
-  const Arrays arrays{points_.data(), accumulated_.data(), slots_.data(), row_begin, local_end, remote_begin, partner};
+  const Arrays arrays{points_.data(), all,       accumulated_.data(), slots_.data(),
+                      row_begin,      local_end, remote_begin,        partner};
 #pragma omp parallel
   {
     // This thread's blocks and particles, the same in every phase (HalfPairList::share).

@@ -175,8 +175,8 @@ struct Record {
 /// of one block of one pass. The pass gives its records (Terms, PackTerms),
 /// positions and smoothing lengths for the sift (sift_x(), sift_h(), with
 /// x_stride and h_stride doubles a particle), accumulators and slots, and
-/// point(i), points_of(index, live), pair(point_i, points_j, own, on_j) and
-/// add_to(on_j, at, lanes).
+/// point(i), points_of(index, live), pair(point_i, points_j, own, on_j),
+/// add_to(on_j, at, lanes), and prefetch_worthwhile() with prefetch(j).
 template <int Dim, class Kernel, class Pass>
 void run_rows(const Pass& pass, std::size_t first, std::size_t last) {
   using Terms = typename Pass::Terms;
@@ -197,7 +197,10 @@ void run_rows(const Pass& pass, std::size_t first, std::size_t last) {
   // full-width compressed stores
   alignas(64) std::uint32_t near[piece + 8];
   alignas(64) double* at[piece + 8];
+  const bool ahead = pass.prefetch_worthwhile();
   for (std::size_t i = first; i < last; ++i) {
+    if (ahead && i + 2 < last)  // the partners of the row after next, asked for while this one runs
+      for (std::size_t s = row_begin[i + 2]; s < row_begin[i + 3]; ++s) pass.prefetch(partner[s]);
     const auto point_i = pass.point(i);
     const std::size_t row_end = row_begin[i + 1], local_end = local_end_of[i];
     // remote pairs add into their slots, which start at 0
@@ -266,6 +269,18 @@ struct PressurePass : PairArrays<Dim, Form> {
   static_assert(sizeof(PairPoint<double, Dim, Form>) / sizeof(double) == sizeof(PairPoint<D8, Dim, Form>) / sizeof(D8),
                 "a pack of points holds the record's doubles as lanes, in order");
   const double* sift_x() const { return this->points[0].point.x; }
+  /// Partners' records asked for two rows ahead, once the records outgrow
+  /// prefetch_from bytes: a record is read from memory once an evaluation
+  /// there, and the hardware cannot guess the list's partners. Measured
+  /// (perf/README.md, "Figures behind constants"): 2 MB of records (16 272
+  /// particles) 4 % slower with it, 8.3 MB and more 6-12 % faster; 3D 10^5
+  /// particles the same.
+  static constexpr std::size_t prefetch_from = std::size_t{4} << 20;
+  bool prefetch_worthwhile() const { return this->size * sizeof(Packed) > prefetch_from; }
+  void prefetch(std::uint32_t j) const {
+    const char* at = reinterpret_cast<const char*>(this->points + j);
+    for (std::size_t line = 0; line < sizeof(Packed); line += 64) _mm_prefetch(at + line, _MM_HINT_T0);
+  }
   const double* sift_h() const { return &this->points[0].point.h; }
 
   /// Particle i, for the pair terms. (PairArrays::point does the same; a
@@ -334,6 +349,8 @@ struct StrengthPass : StrengthArrays<Dim, Normalised> {
 
   static constexpr int x_stride = Dim, h_stride = 1;  // the sift's x and h: the arrays
   const double* sift_x() const { return this->x; }
+  bool prefetch_worthwhile() const { return false; }
+  void prefetch(std::uint32_t) const {}
   const double* sift_h() const { return this->h; }
 
   /// Particle i (a copy of StrengthArrays::point, for the reason PressurePass::point gives);

@@ -227,6 +227,7 @@ struct alignas(64) PackedPoint {
 template <int Dim, class Form>
 struct PairArrays {
   const PackedPoint<Dim, Form>* points;  ///< images included
+  std::size_t size;                      ///< records in `points`
   PairTerms<double, Dim>* accumulated;
   PairTerms<double, Dim>* slots;
   const std::size_t *row_begin, *local_end, *remote_begin;
