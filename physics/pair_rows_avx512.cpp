@@ -269,6 +269,7 @@ struct PressurePass : PairArrays<Dim, Form> {
   static_assert(sizeof(PairPoint<double, Dim, Form>) / sizeof(double) == sizeof(PairPoint<D8, Dim, Form>) / sizeof(D8),
                 "a pack of points holds the record's doubles as lanes, in order");
   const double* sift_x() const { return this->points[0].point.x; }
+  const double* sift_h() const { return &this->points[0].point.h; }
   /// Partners' records asked for two rows ahead, once the records outgrow
   /// prefetch_from bytes: a record is read from memory once an evaluation
   /// there, and the hardware cannot guess the list's partners. Measured
@@ -281,7 +282,6 @@ struct PressurePass : PairArrays<Dim, Form> {
     const char* at = reinterpret_cast<const char*>(this->points + j);
     for (std::size_t line = 0; line < sizeof(Packed); line += 64) _mm_prefetch(at + line, _MM_HINT_T0);
   }
-  const double* sift_h() const { return &this->points[0].point.h; }
 
   /// Particle i, for the pair terms. (PairArrays::point does the same; a
   /// copy here, because compiled for AVX-512 it must not become the inline
