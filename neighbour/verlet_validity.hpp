@@ -224,15 +224,16 @@ bool VerletValidity<Dim>::groups_valid(double cutoff, double d1) const {
 
 template <int Dim>
 void VerletValidity<Dim>::find_near_groups() const {
-  // the offsets of a cube of max_reach cells, nearest first
+  // the offsets of a cube of max_reach cells, nearest first, with their distance d
   std::vector<std::array<long, Dim>> offsets;
+  std::vector<std::uint8_t> offset_reach;
   for (long d = 0; d <= max_reach; ++d) {
     std::array<long, Dim> o;
     o.fill(-d);
     while (true) {
       long chebyshev = 0;
       for (int a = 0; a < Dim; ++a) chebyshev = std::max(chebyshev, std::abs(o[a]));
-      if (chebyshev == d) offsets.push_back(o);
+      if (chebyshev == d) offsets.push_back(o), offset_reach.push_back(static_cast<std::uint8_t>(d));
       int a = 0;  // next offset vector
       while (a < Dim && o[a] == d) o[a++] = -d;
       if (a == Dim) break;
@@ -254,22 +255,20 @@ void VerletValidity<Dim>::find_near_groups() const {
       std::uint64_t key = group_key_[g];
       for (int a = 0; a < Dim; ++a) cell[a] = static_cast<long>(key % group_cells_[a]), key /= group_cells_[a];
       std::size_t at = near_begin_[g], found = 0;
-      for (const auto& o : offsets) {
+      for (std::size_t f = 0; f < offsets.size(); ++f) {
         bool inside = true;
         std::uint64_t k = 0;
-        long chebyshev = 0;
         for (int a = Dim - 1; a >= 0; --a) {
-          const long c = cell[a] + o[a];
+          const long c = cell[a] + offsets[f][a];
           inside = inside && c >= 0 && c < static_cast<long>(group_cells_[a]);
           k = k * group_cells_[a] + static_cast<std::uint64_t>(c);
-          chebyshev = std::max(chebyshev, std::abs(o[a]));
         }
         if (!inside || k < group_key_[g]) continue;
         const std::size_t other = group_of_cell(k);
         if (other == no_group) continue;
         if (pass == 1) {
           near_group_[at] = static_cast<Index>(other);
-          near_reach_[at] = static_cast<std::uint8_t>(chebyshev);
+          near_reach_[at] = offset_reach[f];
           ++at;
         }
         ++found;

@@ -15,25 +15,26 @@ double now() { return std::chrono::duration<double>(std::chrono::steady_clock::n
 #define REP12(S) S(0) S(1) S(2) S(3) S(4) S(5) S(6) S(7) S(8) S(9) S(10) S(11)
 #define DECLARE(k) __m512d a##k = _mm512_set1_pd(1.0 + k * 0.01);
 #define SINK(k) sink += _mm512_reduce_add_pd(a##k);
-#define BENCH(NAME, OP)                                                                                 \
-  {                                                                                                     \
-    REP12(DECLARE)                                                                                      \
-    const long repeats = 20000000;                                                                      \
-    const double start = now();                                                                         \
-    for (long i = 0; i < repeats; ++i) {                                                                \
-      REP12(OP)                                                                                         \
-    }                                                                                                   \
-    const double seconds = now() - start;                                                               \
-    double sink = 0;                                                                                    \
-    REP12(SINK)                                                                                         \
-    std::printf("%-30s %.2f cycles each%s\n", NAME, seconds * hz / (12.0 * repeats), sink == 42 ? "!" : ""); \
+#define BENCH(NAME, OP)                                                                                     \
+  {                                                                                                         \
+    REP12(DECLARE)                                                                                          \
+    const long repeats = 20000000;                                                                          \
+    const double start = now();                                                                             \
+    for (long i = 0; i < repeats; ++i) {                                                                    \
+      REP12(OP)                                                                                             \
+    }                                                                                                       \
+    const double seconds = now() - start;                                                                   \
+    double sink = 0;                                                                                        \
+    REP12(SINK)                                                                                             \
+    std::printf("%-30s %.2f cycles each%s\n", NAME, seconds* hz / (12.0 * repeats), sink == 42 ? "!" : ""); \
   }
 
 int main() {
   const long adds = 200000000;
   long x = 1;
   const double start = now();
-  for (long i = 0; i < adds; ++i) asm volatile("add %1, %0\n\tadd %1, %0\n\tadd %1, %0\n\tadd %1, %0" : "+r"(x) : "r"(i));
+  for (long i = 0; i < adds; ++i)
+    asm volatile("add %1, %0\n\tadd %1, %0\n\tadd %1, %0\n\tadd %1, %0" : "+r"(x) : "r"(i));
   const double hz = 4.0 * adds / (now() - start);
   std::printf("clock ~ %.2f GHz (dependent integer adds)\n", hz / 1e9);
   const __m512d b = _mm512_set1_pd(0.999999), c = _mm512_set1_pd(1e-7);
@@ -46,7 +47,7 @@ int main() {
 #define ADD(k) a##k = _mm512_add_pd(a##k, c);
 #define PERMUTE(k) a##k = _mm512_permutex2var_pd(a##k, index, b);
 #define UNPACK(k) a##k = _mm512_unpacklo_pd(a##k, b);
-#define LOAD(k)                                                  \
+#define LOAD(k)                                               \
   a##k = _mm512_add_pd(a##k, _mm512_load_pd(memory + 8 * k)); \
   asm volatile("" ::: "memory");
   BENCH("vdivpd zmm", DIV)

@@ -349,9 +349,9 @@ struct StrengthPass : StrengthArrays<Dim, Normalised> {
 
   static constexpr int x_stride = Dim, h_stride = 1;  // the sift's x and h: the arrays
   const double* sift_x() const { return this->x; }
+  const double* sift_h() const { return this->h; }
   bool prefetch_worthwhile() const { return false; }
   void prefetch(std::uint32_t) const {}
-  const double* sift_h() const { return this->h; }
 
   /// Particle i (a copy of StrengthArrays::point, for the reason PressurePass::point gives);
   /// R only with the tensor artificial stress on, which alone reads it.

@@ -32,9 +32,9 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
   // One parallel region; each material's loop is split statically and the
   // threads go on to the next material without waiting (nowait), so a
   // thread's share is its half of the table whichever materials fill it.
-  // The EOS takes a chunk 8 particles at a time where the CPU can
-  // (physics/eos_rows.hpp: bitwise the scalar EOS), then the cut-off the
-  // chunk's particles one by one.
+  // Where the CPU can, the EOS takes a chunk 8 particles at a time
+  // (physics/eos_rows.hpp: bitwise the scalar EOS) before the cut-off takes
+  // its particles one by one; elsewhere both go particle by particle.
   constexpr std::size_t chunk = 512;
   const std::size_t chunks = (n + chunk - 1) / chunk;
   const bool vectorised = eos_vector_rows_supported();
@@ -48,21 +48,20 @@ void update_eos(Particles<Dim>& p, const std::vector<EquationOfState>& eos_of_ma
 #pragma omp for schedule(static) nowait
           for (std::size_t c = 0; c < chunks; ++c) {
             const std::size_t first = c * chunk, last = std::min(n, first + chunk);
-            bool done = false;
+            bool packed = false;  // the chunk's EOS done by the 8-lane rows
             if constexpr (has_eos_vector_rows())
               if (vectorised) {
                 eos_vector_rows(eos, p.rho.data(), p.e.data(), p.material.data(), mine, first, last, p.pressure.data(),
                                 p.sound_speed.data());
-                done = true;
+                packed = true;
               }
-            for (std::size_t i = first; i < last && !done; ++i) {
-              if (p.material[i] != mine) continue;
-              const EosState s = eos(p.rho[i], p.e[i]);
-              p.pressure[i] = s.pressure, p.sound_speed[i] = s.sound_speed;
-            }
-            // A failed particle (by the cut-off or the damage model, physics/damage.hpp) takes no tension.
             for (std::size_t i = first; i < last; ++i) {
               if (p.material[i] != mine) continue;
+              if (!packed) {
+                const EosState s = eos(p.rho[i], p.e[i]);
+                p.pressure[i] = s.pressure, p.sound_speed[i] = s.sound_speed;
+              }
+              // A failed particle (by the cut-off or the damage model, physics/damage.hpp) takes no tension.
               p.pressure[i] = spall.apply(p.pressure[i], p.failed[i], p.spall_clock[i],
                                           cut ? dt * p.sound_speed[i] / p.h[i] : 0.0);
             }
